@@ -1,0 +1,85 @@
+cmake_minimum_required(VERSION 3.18)
+project(dentsim VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 17)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_C_FLAGS_RELEASE "-O2")
+
+option(DENTSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(DEPS REQUIRED IMPORTED_TARGET gsl fftw3 inih libcjson matio plplot soxr)
+find_package(Threads REQUIRED)
+
+set(DS_WARNINGS -Wall -Wextra -Wshadow -Wconversion -Wmissing-prototypes
+    -Wstrict-prototypes -Wpointer-arith -Wformat=2 -Wundef)
+
+if(DENTSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The library: every .c under src/.  Defect shapes (src/defect/shape_*.c) and
+# subcommands (cli/cmd_*.c) are collected into generated registries, so adding
+# one is adding a file.
+file(GLOB_RECURSE DS_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.c)
+file(GLOB DS_SHAPE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/defect/shape_*.c)
+set(DS_SHAPES_INC "")
+foreach(f ${DS_SHAPE_SOURCES})
+  get_filename_component(n ${f} NAME_WE)
+  string(REPLACE "shape_" "" n ${n})
+  string(APPEND DS_SHAPES_INC "DS_SHAPE(${n})\n")
+endforeach()
+file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/generated/ds_shapes.inc CONTENT "${DS_SHAPES_INC}")
+
+add_library(dentsim STATIC ${DS_LIB_SOURCES})
+target_include_directories(dentsim PUBLIC ${CMAKE_SOURCE_DIR}/include
+                           PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
+target_compile_options(dentsim PRIVATE ${DS_WARNINGS})
+target_compile_definitions(dentsim PUBLIC DENTSIM_VERSION="${PROJECT_VERSION}"
+                           PRIVATE _POSIX_C_SOURCE=200809L)
+target_link_libraries(dentsim PUBLIC PkgConfig::DEPS Threads::Threads m)
+
+file(GLOB DS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cli/*.c)
+file(GLOB DS_CMD_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cli/cmd_*.c)
+set(DS_CMDS_INC "")
+foreach(f ${DS_CMD_SOURCES})
+  get_filename_component(n ${f} NAME_WE)
+  string(REPLACE "cmd_" "" n ${n})
+  string(APPEND DS_CMDS_INC "DS_COMMAND(${n})\n")
+endforeach()
+file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/generated/ds_commands.inc CONTENT "${DS_CMDS_INC}")
+
+add_executable(dentsim_cli ${DS_CLI_SOURCES})
+set_target_properties(dentsim_cli PROPERTIES OUTPUT_NAME dentsim)
+target_include_directories(dentsim_cli PRIVATE ${CMAKE_SOURCE_DIR}/cli ${CMAKE_BINARY_DIR}/generated)
+target_compile_options(dentsim_cli PRIVATE ${DS_WARNINGS})
+target_compile_definitions(dentsim_cli PRIVATE _POSIX_C_SOURCE=200809L)
+target_link_libraries(dentsim_cli PRIVATE dentsim)
+
+# Tests: tests/test_*.c are C test programs (one ctest each); tests/test_*.sh
+# are black-box scripts run with the built dentsim as $DENTSIM.
+enable_testing()
+set(DS_PY /usr/bin/python3)
+file(GLOB DS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/test_*.c)
+foreach(f ${DS_TEST_SOURCES})
+  get_filename_component(n ${f} NAME_WE)
+  add_executable(${n} ${f} ${CMAKE_SOURCE_DIR}/tests/check.c)
+  target_include_directories(${n} PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/src)
+  target_compile_options(${n} PRIVATE -Wall -Wextra)
+  target_compile_definitions(${n} PRIVATE _POSIX_C_SOURCE=200809L
+      DS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" DS_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
+  target_link_libraries(${n} PRIVATE dentsim)
+  add_test(NAME ${n} COMMAND ${n} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+endforeach()
+file(GLOB DS_TEST_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/test_*.sh)
+foreach(f ${DS_TEST_SCRIPTS})
+  get_filename_component(n ${f} NAME_WE)
+  add_test(NAME ${n} COMMAND bash ${f} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties(${n} PROPERTIES ENVIRONMENT
+      "DENTSIM=$<TARGET_FILE:dentsim_cli>;DS_SOURCE_DIR=${CMAKE_SOURCE_DIR};DS_DATA_DIR=${CMAKE_SOURCE_DIR}/../shared/data;PYTHON=${DS_PY}")
+endforeach()

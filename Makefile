@@ -1,0 +1,31 @@
+# Convenience front end over CMake.  `make run` and `make check` are the two
+# set-up commands of the README: each installs missing Debian packages first.
+BUILD ?= build
+JOBS ?= 2
+
+.PHONY: deps build run check check-asan bench docs clean
+
+deps:
+	@./scripts/install-deps.sh
+
+build: deps
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
+	@cmake --build $(BUILD) -j $(JOBS)
+
+run: build
+	./$(BUILD)/dentsim run --force -o out
+
+check: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+check-asan: deps
+	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DDENTSIM_SANITIZE=ON >/dev/null
+	@cmake --build build-asan -j $(JOBS)
+	cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  DS_SANITIZED=1 ctest --output-on-failure -j $(JOBS)
+
+bench: build
+	./bench/run.sh
+
+clean:
+	rm -rf $(BUILD) build-asan

@@ -1,0 +1,57 @@
+/* cli.h — the subcommand table and what every subcommand shares.
+ *
+ * A subcommand is one file cli/cmd_<name>.c defining
+ *   const ds_command ds_command_<name> = { "name", "summary", run, help };
+ * The build collects them (generated ds_commands.inc), so adding a
+ * subcommand is adding a file.  Subcommands use only the public headers.
+ */
+#ifndef DS_CLI_H
+#define DS_CLI_H
+
+#include <stdbool.h>
+#include <stdio.h>
+
+#include "dentsim/config.h"
+#include "dentsim/status.h"
+
+typedef struct ds_command {
+    const char *name;
+    const char *summary;          /* one line for `dentsim --help` */
+    int (*run)(int argc, char **argv); /* argv[0] is the subcommand; returns exit status */
+    void (*help)(FILE *out);      /* full usage text */
+} ds_command;
+
+#define DS_MAX_SETS 64
+
+/* Options most subcommands share. */
+typedef struct cli_opts {
+    const char *config;            /* CONFIG positional, NULL: embedded default */
+    const char *sets[DS_MAX_SETS]; /* --set section.key=value, in order */
+    int n_sets;
+    const char *outdir;            /* -o DIR */
+    bool json;                     /* --json */
+    bool force;                    /* --force */
+    bool no_plots;                 /* --no-plots */
+    bool help;                     /* --help / -h */
+} cli_opts;
+
+/* Recognise a shared option at argv[*i] (advancing *i past its value).
+ * Returns 1 if consumed, 0 if not a shared option, -1 on a usage error
+ * (message printed). */
+int cli_common_option(cli_opts *o, int argc, char **argv, int *i);
+
+/* Parse argv with only the shared options plus one optional positional
+ * CONFIG.  Returns 0, or 2 after printing a usage error. */
+int cli_parse_simple(cli_opts *o, int argc, char **argv, const char *cmd);
+
+/* Load the configuration named by o (defaults, file, --set). Prints the
+ * error and returns its exit status (2 for bad input) on failure, 0 on success. */
+int cli_load_config(ds_config *cfg, const cli_opts *o);
+
+/* Print "dentsim CMD: message" to stderr; returns the exit status. */
+int cli_fail(const char *cmd, const ds_error *err);
+
+/* True if stderr is a terminal (progress bars are shown only then). */
+bool cli_stderr_is_tty(void);
+
+#endif

@@ -1,0 +1,56 @@
+/* main.c — the dentsim program: dispatch to a subcommand (cli/cmd_*.c). */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+#include "dentsim/params.h"
+
+#define DS_COMMAND(n) extern const ds_command ds_command_##n;
+#include "ds_commands.inc"
+#undef DS_COMMAND
+
+static const ds_command *const commands[] = {
+#define DS_COMMAND(n) &ds_command_##n,
+#include "ds_commands.inc"
+#undef DS_COMMAND
+    NULL};
+
+static void usage(FILE *out)
+{
+    fprintf(out,
+            "dentsim %s — vibration of a ball bearing with a dented race\n\n"
+            "usage: dentsim COMMAND [CONFIG] [--set section.key=value ...] [options]\n\n"
+            "commands:\n",
+            DENTSIM_VERSION);
+    for (int i = 0; commands[i]; i++)
+        fprintf(out, "  %-12s %s\n", commands[i]->name, commands[i]->summary);
+    fprintf(out, "\nCONFIG is an INI file (no file: the embedded 6205 default case).\n"
+                 "'dentsim COMMAND --help' describes a command; 'dentsim --help-config'\n"
+                 "lists every configuration key.\n");
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        usage(stderr);
+        return 2;
+    }
+    const char *name = argv[1];
+    if (!strcmp(name, "--help") || !strcmp(name, "-h") || !strcmp(name, "help")) {
+        usage(stdout);
+        return 0;
+    }
+    if (!strcmp(name, "--version")) {
+        printf("dentsim %s\n", DENTSIM_VERSION);
+        return 0;
+    }
+    if (!strcmp(name, "--help-config")) {
+        ds_params_write_help(stdout);
+        return 0;
+    }
+    for (int i = 0; commands[i]; i++)
+        if (!strcmp(commands[i]->name, name))
+            return commands[i]->run(argc - 1, argv + 1);
+    fprintf(stderr, "dentsim: unknown command '%s' (see dentsim --help)\n", name);
+    return 2;
+}

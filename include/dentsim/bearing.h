@@ -1,0 +1,52 @@
+/* dentsim/bearing.h — bearing geometry and kinematics (MODEL.md §2).
+ *
+ *   gamma = D cos(alpha) / d_m,  R_i = (d_m - D)/2,  R_o = (d_m + D)/2
+ *   omega_c = (omega_s / 2)(1 - gamma)                 cage speed, rad/s
+ *   phi_j(t) = phi_0 + omega_c t + 2 pi j / Z           ball angles, rad
+ *   FTF  = (f_s/2)(1 - gamma)      BPFO = Z FTF
+ *   BPFI = (Z f_s/2)(1 + gamma)    BSF  = (d_m f_s / 2D)(1 - gamma^2)
+ * (Harris & Kotzalas, Rolling Bearing Analysis, 5th ed., ch. 1 and 8.)
+ */
+#ifndef DENTSIM_BEARING_H
+#define DENTSIM_BEARING_H
+
+#include "dentsim/config.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct ds_geometry {
+    int balls;            /* Z */
+    double ball_radius;   /* r_b = D/2, m */
+    double gamma;         /* D cos(alpha)/d_m, 1 */
+    double inner_radius;  /* R_i, race radius at the contact, m */
+    double outer_radius;  /* R_o, m */
+    double shaft_speed;   /* omega_s, rad/s */
+    double cage_speed;    /* omega_c, rad/s */
+} ds_geometry;
+
+typedef struct ds_frequencies {
+    double shaft_hz; /* f_s, Hz */
+    double ftf_hz;   /* fundamental train (cage) frequency, Hz */
+    double bpfo_hz;  /* ball pass frequency, outer race, Hz */
+    double bpfi_hz;  /* ball pass frequency, inner race, Hz */
+    double bsf_hz;   /* ball spin frequency, Hz */
+} ds_frequencies;
+
+/* Derived geometry of a configuration (no validation: see params.h). */
+void ds_geometry_init(ds_geometry *g, const ds_config *cfg);
+
+/* Characteristic frequencies (Hz) of a bearing at its configured speed. */
+void ds_frequencies_compute(ds_frequencies *f, const ds_geometry *g);
+
+/* Angle of ball j at time t, rad (not wrapped). */
+double ds_geometry_ball_angle(const ds_geometry *g, double cage_angle, int j, double t);
+
+/* Wrap an angle to (-pi, pi]. */
+double ds_angle_wrap(double a);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

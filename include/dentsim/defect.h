@@ -1,0 +1,107 @@
+/* dentsim/defect.h — defect shapes on a race and the finite-ball envelope
+ * (MODEL.md §4).
+ *
+ * s: arc length along the dented race from the defect centre, in the
+ * rolling direction, m.  z(s): radial deviation of the race surface, m,
+ * positive towards the ball (shoulder), negative away (dent).
+ *
+ * A shape is a const ds_defect_type descriptor in its own file
+ * src/defect/shape_<name>.c; the build collects every such file into the
+ * registry, so adding a shape is adding a file.
+ *
+ * Finite ball: the ball centre rides on the envelope of the profile seen by
+ * a circle of the effective rolling radius R_x,
+ *   R_x = r_b (1 - gamma) (inner race),  R_x = r_b (1 + gamma) (outer race)
+ *   e(s) = max_{|v-s|<R_x} [ z(v) - (R_x - sqrt(R_x^2 - (v-s)^2)) ]
+ * tabulated once per defect on a uniform grid and evaluated with GSL
+ * interpolation; with the envelope off e = z.
+ */
+#ifndef DENTSIM_DEFECT_H
+#define DENTSIM_DEFECT_H
+
+#include <stdbool.h>
+#include "dentsim/bearing.h"
+#include "dentsim/config.h"
+#include "dentsim/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct ds_defect_type {
+    const char *name;        /* value of dent.shape */
+    const char *summary;     /* one line for --help and docs */
+    /* Raw profile z(s), m.  Must be 0 (to 1e-12 m) for |s| > extent(p). */
+    double (*profile)(const ds_dent_params *p, double s);
+    /* Half-width of the profile's support, m (0: no defect). */
+    double (*extent)(const ds_dent_params *p);
+    /* Width of the narrowest feature of the profile, m: it sets the grid
+     * spacing and the integrator's step cap inside the zone. */
+    double (*narrowest)(const ds_dent_params *p);
+    /* Shape-specific checks (key names in the message); NULL: none. */
+    int (*validate)(const ds_dent_params *p, double race_radius, ds_error *err);
+} ds_defect_type;
+
+/* The registered shape called `name`, NULL if none. */
+const ds_defect_type *ds_defect_type_find(const char *name);
+/* Registered shapes, NULL-terminated, for help texts and docs. */
+const ds_defect_type *const *ds_defect_types(void);
+
+/* A defect instance on a bearing: profile parameters, the race it is on, its
+ * tabulated envelope.  Immutable once allocated, so it may be shared by
+ * threads. */
+typedef struct ds_defect ds_defect;
+
+/* Build the defect for dent parameters p on geometry g: validates, then
+ * tabulates e(s).  Returns NULL and fills err on failure.  The caller owns
+ * the result. */
+ds_defect *ds_defect_alloc(const ds_dent_params *p, const ds_geometry *g, ds_error *err);
+void ds_defect_free(ds_defect *d); /* NULL is a no-op */
+
+/* Envelope e(s) (or z(s) with the envelope off), m; 0 outside the zone. */
+double ds_defect_eval(const ds_defect *d, double s);
+/* Raw profile z(s), m. */
+double ds_defect_profile(const ds_defect *d, double s);
+/* Half-width of the zone where e(s) may differ from 0, m. */
+double ds_defect_zone(const ds_defect *d);
+/* Narrowest feature width, m. */
+double ds_defect_narrowest(const ds_defect *d);
+/* Grid spacing of the envelope table, m, and its interpolation error bound, m. */
+double ds_defect_grid_step(const ds_defect *d);
+double ds_defect_grid_error(const ds_defect *d);
+/* The dented race, its radius R (m) and the rolling radius R_x (m). */
+ds_race ds_defect_race(const ds_defect *d);
+double ds_defect_race_radius(const ds_defect *d);
+double ds_defect_rolling_radius(const ds_defect *d);
+/* Angle of the defect centre at time t, rad: theta_d0 (outer race) or
+ * theta_d0 + omega_s t (inner race). */
+double ds_defect_angle(const ds_defect *d, double t);
+/* Arc length s_j of a ball at angle phi relative to the defect at time t:
+ * R wrap(phi - theta_d(t)), m. */
+double ds_defect_arc(const ds_defect *d, double phi, double t);
+/* Angular rate at which a ball moves across the defect, rad/s: omega_c for
+ * the outer race, omega_c - omega_s (negative) for the inner race. */
+double ds_defect_relative_rate(const ds_defect *d);
+/* Surface speed at which a ball crosses the defect, m/s (> 0). */
+double ds_defect_crossing_speed(const ds_defect *d);
+const ds_dent_params *ds_defect_params(const ds_defect *d);
+bool ds_defect_is_none(const ds_defect *d);
+
+/* Key figures of a defect, from its envelope (m, s). */
+typedef struct ds_defect_figures {
+    double deepest;        /* minimum of e, m (<= 0) */
+    double deepest_s;      /* where, m */
+    double crest_lead;     /* maximum of e for s < 0 (entry shoulder), m */
+    double crest_lead_s;
+    double crest_trail;    /* maximum of e for s > 0 (exit shoulder), m */
+    double crest_trail_s;
+    double disturbed_width;/* extent of s where |e| > 1e-3 max|e|, m */
+    double crossing_time;  /* disturbed_width / crossing speed, s */
+} ds_defect_figures;
+
+void ds_defect_figures_compute(const ds_defect *d, ds_defect_figures *f);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

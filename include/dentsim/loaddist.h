@@ -1,0 +1,47 @@
+/* dentsim/loaddist.h — quasi-static load distribution of the healthy bearing.
+ *
+ * The inner race displaced by (x, y) relative to the outer race loads ball j
+ * at angle phi_j with
+ *   delta_j = x cos phi_j + y sin phi_j - P_d/2,  Q_j = K max(delta_j, 0)^{3/2}
+ * and the displacement solves  sum_j Q_j cos phi_j = F_r,
+ * sum_j Q_j sin phi_j = 0  (GSL multiroot, Newton with analytic Jacobian).
+ * Stribeck's limit for zero clearance and many balls: Z Q_max / F_r -> 4.37.
+ * (Harris & Kotzalas, ch. 7.)
+ */
+#ifndef DENTSIM_LOADDIST_H
+#define DENTSIM_LOADDIST_H
+
+#include "dentsim/config.h"
+#include "dentsim/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct ds_loaddist {
+    double x, y;                     /* inner-race displacement, m */
+    double ball_load[DS_MAX_BALLS];  /* Q_j at phi_j(0), N */
+    double ball_angle[DS_MAX_BALLS]; /* phi_j(0), rad */
+    double max_ball_load;            /* N */
+    int max_ball;                    /* index of the most loaded ball */
+    int loaded_balls;                /* balls with Q_j > 0 */
+    double stiffness_xx;             /* d(sum Q cos)/dx at the solution, N/m */
+    double stiffness_yy;             /* d(sum Q sin)/dy, N/m */
+    int iterations;
+} ds_loaddist;
+
+/* Solve the force balance for the balls at phi_j = phi_0 + 2 pi j/Z, contact
+ * stiffness k (N/m^1.5), radial load fr (N) along +x, diametral clearance
+ * pd (m).  Returns DS_ERR_NUMERIC if Newton does not converge. */
+int ds_loaddist_solve(ds_loaddist *ld, int balls, double phi0, double k,
+                      double fr, double pd, ds_error *err);
+
+/* The summed ball forces (N) at displacement (x, y); optional per-ball
+ * loads q (may be NULL). */
+void ds_loaddist_forces(int balls, double phi0, double k, double pd, double x,
+                        double y, double *fx, double *fy, double *q);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,48 @@
+/* dentsim/outfile.h — output files written under a temporary name and renamed
+ * into place when complete, so a reader never sees a half-written file and a
+ * failed run leaves nothing behind.
+ *
+ *   ds_outfile f;
+ *   if (ds_outfile_open(&f, "out/signal.csv", &err)) return err.status;
+ *   fprintf(f.fp, ...);
+ *   return ds_outfile_commit(&f, &err);   // or ds_outfile_abort(&f) on error
+ */
+#ifndef DENTSIM_OUTFILE_H
+#define DENTSIM_OUTFILE_H
+
+#include <stdio.h>
+#include "dentsim/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct ds_outfile {
+    FILE *fp;        /* write here; NULL when closed */
+    char path[1024]; /* final name */
+    char tmp[1100];  /* temporary name in the same directory: path.tmp.PID.N */
+} ds_outfile;
+
+/* Open `path` for writing (the temporary file).  Returns DS_ERR_IO on failure. */
+int ds_outfile_open(ds_outfile *f, const char *path, ds_error *err);
+/* Flush, fsync, close and rename to the final name. On failure the
+ * temporary file is removed. */
+int ds_outfile_commit(ds_outfile *f, ds_error *err);
+/* Close and remove the temporary file (no-op if not open). */
+void ds_outfile_abort(ds_outfile *f);
+
+/* Write a whole text buffer atomically to path. */
+int ds_outfile_write_text(const char *path, const char *text, ds_error *err);
+
+/* Temporary name for a file that a library (matio, PLplot) writes by name
+ * itself: fills tmp (size n) with path.tmp.PID.N; then ds_outfile_rename(). */
+void ds_outfile_tmpname(char *tmp, size_t n, const char *path);
+int ds_outfile_rename(const char *tmp, const char *path, ds_error *err);
+
+/* Create directory `dir` (and parents) if missing. */
+int ds_mkdir_p(const char *dir, ds_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,79 @@
+/* dentsim/params.h — the declarative parameter table and configuration loading.
+ *
+ * One table (src/io/params_table.c) lists every configuration key with its
+ * kind of unit, default, bounds and one-line help; it drives INI parsing,
+ * `--set` overrides, validation, `--help` and docs/config.md.  MODEL.md §9.
+ *
+ * Values may carry a unit ("7.94 mm", "10 um", "1797 rpm", "2 kN",
+ * "208 GPa", "30 deg", "48 kHz", "50 ms"); a bare number is SI.
+ */
+#ifndef DENTSIM_PARAMS_H
+#define DENTSIM_PARAMS_H
+
+#include <stdio.h>
+#include "dentsim/config.h"
+#include "dentsim/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Kinds of unit a value can carry; each accepts its own unit suffixes. */
+typedef enum ds_unit_kind {
+    DS_UNIT_NONE = 0,       /* dimensionless real number */
+    DS_UNIT_INTEGER,        /* whole number */
+    DS_UNIT_BOOL,           /* on/off, true/false, yes/no, 1/0 */
+    DS_UNIT_CHOICE,         /* one of a list of words */
+    DS_UNIT_LENGTH,         /* m, mm, um, nm, in */
+    DS_UNIT_ANGLE,          /* rad, deg */
+    DS_UNIT_ANGULAR_SPEED,  /* rad/s, rpm, Hz (revolutions per second) */
+    DS_UNIT_FORCE,          /* N, kN */
+    DS_UNIT_PRESSURE,       /* Pa, kPa, MPa, GPa */
+    DS_UNIT_FREQUENCY,      /* Hz, kHz */
+    DS_UNIT_TIME,           /* s, ms, us */
+    DS_UNIT_MASS,           /* kg, g */
+    DS_UNIT_STIFFNESS,      /* N/m, kN/m, MN/m */
+    DS_UNIT_DAMPING,        /* N s/m */
+    DS_UNIT_CONTACT_STIFFNESS, /* N/m^1.5 */
+    DS_UNIT_DECIBEL         /* dB */
+} ds_unit_kind;
+
+/* Parse `text` as a value of `kind` into SI.  On failure returns
+ * DS_ERR_INPUT and writes the reason ("'5 kg' is not a length; use m, mm,
+ * um, nm or in") into err. */
+int ds_units_parse(const char *text, ds_unit_kind kind, double *si, ds_error *err);
+
+/* Name of the SI unit of a kind, for docs and summaries ("m", "rad/s"). */
+const char *ds_units_si_name(ds_unit_kind kind);
+
+/* Fill cfg with the embedded default case of MODEL.md §9 (one dent). */
+void ds_config_default(ds_config *cfg);
+
+/* Load a configuration: defaults, then the INI file `path` (NULL: none, the
+ * embedded default), then each "section.key=value" of `sets` in order, then
+ * validate the whole.  `dent.key` addresses the first dent, `dent2.key` the
+ * second and so on (a new one is created from the defaults).  On failure cfg
+ * is unspecified and err names file, line, key and the accepted range. */
+int ds_config_load(ds_config *cfg, const char *path, const char *const *sets,
+                   int n_sets, ds_error *err);
+
+/* Apply one "section.key=value" override to an already loaded cfg (no
+ * re-validation; call ds_config_validate after the last one). */
+int ds_config_set(ds_config *cfg, const char *assignment, ds_error *err);
+
+/* Cross-field checks: contradictory geometry, shoulder inside the dent, a
+ * dent wider than allowed, ... */
+int ds_config_validate(const ds_config *cfg, ds_error *err);
+
+/* Write the key table as Markdown (docs/config.md) or as `--help` text. */
+void ds_params_write_markdown(FILE *out);
+void ds_params_write_help(FILE *out);
+
+/* The resolved configuration as a JSON object text (SI values, keys as in
+ * the INI file; dents as an array).  Caller frees with free(). */
+char *ds_config_to_json(const ds_config *cfg);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,99 @@
+/* outfile.c — atomic output files (see dentsim/outfile.h). */
+#include "dentsim/outfile.h"
+
+#include <errno.h>
+#include <stdatomic.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+/* A process-wide counter keeps temporary names unique across threads; it is
+ * the only shared state here and is atomic. */
+static atomic_uint tmp_counter;
+
+void ds_outfile_tmpname(char *tmp, size_t n, const char *path)
+{
+    unsigned k = atomic_fetch_add(&tmp_counter, 1u);
+    snprintf(tmp, n, "%s.tmp.%ld.%u", path, (long)getpid(), k);
+}
+
+int ds_outfile_open(ds_outfile *f, const char *path, ds_error *err)
+{
+    memset(f, 0, sizeof *f);
+    if (strlen(path) >= sizeof f->path)
+        return ds_error_set(err, DS_ERR_IO, "output path too long: %s", path);
+    strcpy(f->path, path);
+    ds_outfile_tmpname(f->tmp, sizeof f->tmp, path);
+    f->fp = fopen(f->tmp, "w");
+    if (!f->fp)
+        return ds_error_set(err, DS_ERR_IO, "cannot write %s: %s", path, strerror(errno));
+    return DS_OK;
+}
+
+int ds_outfile_rename(const char *tmp, const char *path, ds_error *err)
+{
+    if (rename(tmp, path) != 0) {
+        int e = errno;
+        remove(tmp);
+        return ds_error_set(err, DS_ERR_IO, "cannot rename %s to %s: %s", tmp, path, strerror(e));
+    }
+    return DS_OK;
+}
+
+int ds_outfile_commit(ds_outfile *f, ds_error *err)
+{
+    if (!f->fp)
+        return ds_error_set(err, DS_ERR_IO, "%s was not open", f->path);
+    int bad = fflush(f->fp) != 0 || ferror(f->fp);
+    if (!bad)
+        bad = fsync(fileno(f->fp)) != 0;
+    int e = errno;
+    bad |= fclose(f->fp) != 0;
+    f->fp = NULL;
+    if (bad) {
+        remove(f->tmp);
+        return ds_error_set(err, DS_ERR_IO, "cannot write %s: %s", f->path, strerror(e));
+    }
+    return ds_outfile_rename(f->tmp, f->path, err);
+}
+
+void ds_outfile_abort(ds_outfile *f)
+{
+    if (f->fp) {
+        fclose(f->fp);
+        f->fp = NULL;
+        remove(f->tmp);
+    }
+}
+
+int ds_outfile_write_text(const char *path, const char *text, ds_error *err)
+{
+    ds_outfile f;
+    int st = ds_outfile_open(&f, path, err);
+    if (st)
+        return st;
+    if (fputs(text, f.fp) < 0) {
+        ds_outfile_abort(&f);
+        return ds_error_set(err, DS_ERR_IO, "cannot write %s", path);
+    }
+    return ds_outfile_commit(&f, err);
+}
+
+int ds_mkdir_p(const char *dir, ds_error *err)
+{
+    char buf[1024];
+    if (strlen(dir) >= sizeof buf)
+        return ds_error_set(err, DS_ERR_IO, "directory path too long: %s", dir);
+    strcpy(buf, dir);
+    for (char *p = buf + 1; *p; p++) {
+        if (*p != '/')
+            continue;
+        *p = '\0';
+        if (mkdir(buf, 0777) != 0 && errno != EEXIST)
+            return ds_error_set(err, DS_ERR_IO, "cannot create %s: %s", buf, strerror(errno));
+        *p = '/';
+    }
+    if (mkdir(buf, 0777) != 0 && errno != EEXIST)
+        return ds_error_set(err, DS_ERR_IO, "cannot create %s: %s", buf, strerror(errno));
+    return DS_OK;
+}
