@@ -41,7 +41,7 @@ target_include_directories(dentsim PUBLIC ${CMAKE_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
 target_compile_options(dentsim PRIVATE ${DS_WARNINGS})
 target_compile_definitions(dentsim PUBLIC DENTSIM_VERSION="${PROJECT_VERSION}"
-                           PRIVATE _POSIX_C_SOURCE=200809L)
+                           PRIVATE _XOPEN_SOURCE=700)
 target_link_libraries(dentsim PUBLIC PkgConfig::DEPS Threads::Threads m)
 
 file(GLOB DS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cli/*.c)
@@ -58,7 +58,7 @@ add_executable(dentsim_cli ${DS_CLI_SOURCES})
 set_target_properties(dentsim_cli PROPERTIES OUTPUT_NAME dentsim)
 target_include_directories(dentsim_cli PRIVATE ${CMAKE_SOURCE_DIR}/cli ${CMAKE_BINARY_DIR}/generated)
 target_compile_options(dentsim_cli PRIVATE ${DS_WARNINGS})
-target_compile_definitions(dentsim_cli PRIVATE _POSIX_C_SOURCE=200809L)
+target_compile_definitions(dentsim_cli PRIVATE _XOPEN_SOURCE=700)
 target_link_libraries(dentsim_cli PRIVATE dentsim)
 
 # Tests: tests/test_*.c are C test programs (one ctest each); tests/test_*.sh
@@ -71,7 +71,7 @@ foreach(f ${DS_TEST_SOURCES})
   add_executable(${n} ${f} ${CMAKE_SOURCE_DIR}/tests/check.c)
   target_include_directories(${n} PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/src)
   target_compile_options(${n} PRIVATE -Wall -Wextra)
-  target_compile_definitions(${n} PRIVATE _POSIX_C_SOURCE=200809L
+  target_compile_definitions(${n} PRIVATE _XOPEN_SOURCE=700
       DS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" DS_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
   target_link_libraries(${n} PRIVATE dentsim)
   add_test(NAME ${n} COMMAND ${n} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})

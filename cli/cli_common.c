@@ -26,11 +26,10 @@ int cli_common_option(cli_opts *o, int argc, char **argv, int *i)
         return 1;
     }
     const char *val = NULL;
-    bool is_set = false, is_out = false;
+    bool is_out = false;
     if (!strcmp(a, "--set") || !strcmp(a, "-s")) {
-        is_set = true;
+        /* value follows */
     } else if (!strncmp(a, "--set=", 6)) {
-        is_set = true;
         val = a + 6;
     } else if (!strcmp(a, "-o") || !strcmp(a, "--output")) {
         is_out = true;

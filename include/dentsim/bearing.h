@@ -19,6 +19,7 @@ extern "C" {
 typedef struct ds_geometry {
     int balls;            /* Z */
     double ball_radius;   /* r_b = D/2, m */
+    double pitch_radius;  /* d_m/2, m */
     double gamma;         /* D cos(alpha)/d_m, 1 */
     double inner_radius;  /* R_i, race radius at the contact, m */
     double outer_radius;  /* R_o, m */
@@ -34,13 +35,17 @@ typedef struct ds_frequencies {
     double bsf_hz;   /* ball spin frequency, Hz */
 } ds_frequencies;
 
-/* Derived geometry of a configuration (no validation: see params.h). */
+/* Derived geometry of a configuration (no validation: see params.h; the
+ * caller guarantees D > 0, d_m > D, Z >= 1).  Reads cfg->bearing and
+ * cfg->operation.speed; g is fully overwritten. */
 void ds_geometry_init(ds_geometry *g, const ds_config *cfg);
 
-/* Characteristic frequencies (Hz) of a bearing at its configured speed. */
+/* Characteristic frequencies (Hz) of a bearing at its configured speed
+ * (inner race rotating at omega_s, outer race fixed, pure rolling). */
 void ds_frequencies_compute(ds_frequencies *f, const ds_geometry *g);
 
-/* Angle of ball j at time t, rad (not wrapped). */
+/* Angle of ball j at time t, rad (not wrapped):
+ * phi_j(t) = cage_angle + omega_c t + 2 pi j / Z. */
 double ds_geometry_ball_angle(const ds_geometry *g, double cage_angle, int j, double t);
 
 /* Wrap an angle to (-pi, pi]. */

@@ -12,9 +12,34 @@
  * Finite ball: the ball centre rides on the envelope of the profile seen by
  * a circle of the effective rolling radius R_x,
  *   R_x = r_b (1 - gamma) (inner race),  R_x = r_b (1 + gamma) (outer race)
- *   e(s) = max_{|v-s|<R_x} [ z(v) - (R_x - sqrt(R_x^2 - (v-s)^2)) ]
- * tabulated once per defect on a uniform grid and evaluated with GSL
- * interpolation; with the envelope off e = z.
+ *   e(s) = max_{|v-s|<R_x} [ z(v) - sag(v - s) ],
+ *   sag(u) = R_x - sqrt(R_x^2 - u^2)  (drop of the ball surface at offset u)
+ * With the envelope off e = z, evaluated directly (exact, no table).
+ *
+ * Zone.  e may differ from 0 only for |s| < L,
+ *   L = extent + sqrt(2 R_x z+ - z+^2) + 4 h,   z+ = max(0, max z) (x 1.01),
+ * because beyond it every raised point is farther than the ball can reach
+ * (sag > z+) and the race is flat; ds_defect_eval returns 0 there at once.
+ *
+ * Grid rule.  e is tabulated on the uniform grid s_i = (i - m) h,
+ * i = 0..2m, with m = ceil(L / h0), h0 = narrowest / DS_DEFECT_GRID_N
+ * (so s = 0 is a node), and at most DS_DEFECT_GRID_MAX nodes (h grows if
+ * the cap binds).  Each node value is the exact maximum: the flat race
+ * outside the support contributes -sag(distance to the nearest flat point)
+ * in closed form; support points contribute from a scan of the grid,
+ * refined by a golden-section search around the best node.
+ *
+ * Interpolation (GSL linear, index computed directly; the table is immutable
+ * and shared by threads) errs by at most
+ *   h^2 kappa / 8,   kappa = max(max|z''|, 1/R_x),
+ * where e is smooth (e = z, or the ball on one contact point); for the dent
+ * max|z''| = max(H_d (pi/2a)^2, H_s / l_s^2).  Where the ball bridges two
+ * contacts e has a kink and the linear error is up to h |jump of e'| / 4
+ * (0 when the kink is on a node, as the symmetric bridging kink at s = 0
+ * is).  ds_defect_grid_error() returns max(h^2 kappa/8, max over cells of
+ * D_i D_{i+1} / (D_i + D_{i+1})), D_i = |e_{i+1} - 2 e_i + e_{i-1}|: the
+ * second term is exact for an isolated kink and 4x the smooth-stretch error,
+ * so the whole is an a-posteriori estimate that covers both cases.
  */
 #ifndef DENTSIM_DEFECT_H
 #define DENTSIM_DEFECT_H
@@ -40,7 +65,14 @@ typedef struct ds_defect_type {
     double (*narrowest)(const ds_dent_params *p);
     /* Shape-specific checks (key names in the message); NULL: none. */
     int (*validate)(const ds_dent_params *p, double race_radius, ds_error *err);
+    /* Largest |z''| where the profile is smooth, 1/m (for the grid error
+     * bound); NULL: 0. */
+    double (*curvature)(const ds_dent_params *p);
 } ds_defect_type;
+
+/* Grid rule of the envelope table (see above). */
+#define DS_DEFECT_GRID_N 400        /* nodes per narrowest feature width */
+#define DS_DEFECT_GRID_MAX 200001   /* cap on the number of nodes */
 
 /* The registered shape called `name`, NULL if none. */
 const ds_defect_type *ds_defect_type_find(const char *name);
@@ -58,7 +90,8 @@ typedef struct ds_defect ds_defect;
 ds_defect *ds_defect_alloc(const ds_dent_params *p, const ds_geometry *g, ds_error *err);
 void ds_defect_free(ds_defect *d); /* NULL is a no-op */
 
-/* Envelope e(s) (or z(s) with the envelope off), m; 0 outside the zone. */
+/* Envelope e(s) (or z(s) with the envelope off), m; 0 outside the zone.
+ * Hot path: no allocation, thread-safe on a shared defect. */
 double ds_defect_eval(const ds_defect *d, double s);
 /* Raw profile z(s), m. */
 double ds_defect_profile(const ds_defect *d, double s);
@@ -66,7 +99,9 @@ double ds_defect_profile(const ds_defect *d, double s);
 double ds_defect_zone(const ds_defect *d);
 /* Narrowest feature width, m. */
 double ds_defect_narrowest(const ds_defect *d);
-/* Grid spacing of the envelope table, m, and its interpolation error bound, m. */
+/* Grid spacing h of the envelope table, m, and its interpolation error bound
+ * (see the grid rule above), m.  Both are 0 when there is no table (envelope
+ * off: e = z evaluated exactly; shape none). */
 double ds_defect_grid_step(const ds_defect *d);
 double ds_defect_grid_error(const ds_defect *d);
 /* The dented race, its radius R (m) and the rolling radius R_x (m). */
@@ -87,7 +122,11 @@ double ds_defect_crossing_speed(const ds_defect *d);
 const ds_dent_params *ds_defect_params(const ds_defect *d);
 bool ds_defect_is_none(const ds_defect *d);
 
-/* Key figures of a defect, from its envelope (m, s). */
+/* Key figures of a defect, from its envelope (m, s), found on the grid
+ * rule's nodes over the zone and refined by Brent's method.  On the outer
+ * race a ball meets s < 0 first ("lead"); on the inner race s decreases with
+ * time (ds_defect_relative_rate < 0), so it meets s > 0 first.  For shape
+ * none every figure is 0. */
 typedef struct ds_defect_figures {
     double deepest;        /* minimum of e, m (<= 0) */
     double deepest_s;      /* where, m */
@@ -95,7 +134,9 @@ typedef struct ds_defect_figures {
     double crest_lead_s;
     double crest_trail;    /* maximum of e for s > 0 (exit shoulder), m */
     double crest_trail_s;
-    double disturbed_width;/* extent of s where |e| > 1e-3 max|e|, m */
+    double disturbed_width;/* span from the first to the last s where
+                              |e| > 1e-3 max|e| (threshold crossings
+                              interpolated), m */
     double crossing_time;  /* disturbed_width / crossing speed, s */
 } ds_defect_figures;
 

@@ -44,9 +44,10 @@ int ds_outfile_commit(ds_outfile *f, ds_error *err)
 {
     if (!f->fp)
         return ds_error_set(err, DS_ERR_IO, "%s was not open", f->path);
+    /* No fsync: rename after a complete write is atomic for every reader;
+     * durability across power loss is asked for only where it matters
+     * (the sweep's results file, which syncs itself). */
     int bad = fflush(f->fp) != 0 || ferror(f->fp);
-    if (!bad)
-        bad = fsync(fileno(f->fp)) != 0;
     int e = errno;
     bad |= fclose(f->fp) != 0;
     f->fp = NULL;

@@ -1,0 +1,188 @@
+#!/usr/bin/python3
+"""Side-by-side table of dentsim (C) and the SciPy reference (bench/run.sh).
+
+usage: compare.py WORKDIR
+
+WORKDIR holds what bench/run.sh left there:
+  times.txt          one line per dentsim run: LABEL DIR EXTERNAL_WALL_SECONDS
+                     (LABEL free: any core, pinned: taskset -c 0, same: the run
+                     over the reference's duration)
+  DIR/summary.json   dentsim's summary (wall_seconds, integrator, stats, ...)
+  DIR/signal.csv     t,x,y,ax,ay
+  ref.json, ref_ax.npy   output of bench/reference.py (--out ref_ax.npy)
+
+Timings are normalised per integrated second (settle + recorded duration),
+the same way for both programs.  Prints a Markdown table and exits 1 if
+RMS(ax) of the two differs by more than 1 %, 0 otherwise (2: missing input).
+"""
+import json
+import os
+import sys
+
+import numpy as np
+
+RMS_LIMIT = 0.01          # the issue's acceptance: RMS(ax) within 1 %
+TARGET_WALL = 0.1         # s of wall time for 1 s of the default case
+TARGET_RATIO = 1000.0     # times faster than the SciPy reference
+
+
+def load_runs(work):
+    runs = []
+    path = os.path.join(work, "times.txt")
+    if not os.path.exists(path):
+        return runs
+    for line in open(path):
+        parts = line.split()
+        if len(parts) != 3:
+            continue
+        label, d, ext = parts
+        summ = os.path.join(d, "summary.json")
+        if not os.path.exists(summ):
+            raise SystemExit("compare.py: %s is missing (did dentsim run fail?)" % summ)
+        j = json.load(open(summ))
+        runs.append(dict(label=label, dir=d, external=float(ext), summary=j))
+    return runs
+
+
+def settle_of(summary):
+    """Settle time of a dentsim run, s (default 50 ms if the summary lacks it)."""
+    for key in ("settle_time", "settle_seconds"):
+        if key in summary:
+            return float(summary[key])
+    sim = summary.get("simulation", {})
+    if isinstance(sim, dict) and "settle_time" in sim:
+        return float(sim["settle_time"])
+    return 0.05
+
+
+def duration_of(summary):
+    if "duration" in summary:
+        return float(summary["duration"])
+    n, fs = summary.get("samples"), summary.get("sample_rate")
+    return float(n) / float(fs)
+
+
+def integrated(summary):
+    return settle_of(summary) + duration_of(summary)
+
+
+def best(runs, label):
+    rs = [r for r in runs if r["label"] == label]
+    if not rs:
+        return None
+    return min(rs, key=lambda r: r["summary"]["wall_seconds"])
+
+
+def rel(a, b):
+    return (a - b) / b if b != 0 else float("nan")
+
+
+def read_c_ax(d):
+    data = np.genfromtxt(os.path.join(d, "signal.csv"), delimiter=",", names=True)
+    return np.asarray(data["t"]), np.asarray(data["ax"])
+
+
+def main(argv):
+    if len(argv) != 2:
+        print(__doc__, file=sys.stderr)
+        return 2
+    work = argv[1]
+    ref = json.load(open(os.path.join(work, "ref.json")))
+    runs = load_runs(work)
+    ref_int = ref["integrated_seconds"]
+    ref_rps = ref["rhs_evaluations"] / ref_int
+    # Wall time of the reference for the 1 s default case (settle included):
+    # measured if it ran 1 s, else its one-off set-up plus its integration
+    # scaled to the 1 s case's integrated time.
+    full = ref["settle_seconds"] + 1.0
+    setup = ref["wall_setup_seconds"]
+    ref_wall_1s = setup + (ref["wall_seconds"] - setup) * full / ref_int
+    ref_wps = ref_wall_1s / full
+    scaled = "" if abs(ref["simulated_seconds"] - 1.0) < 1e-12 else \
+        " (scaled from a %.3g s run)" % ref["simulated_seconds"]
+
+    print("## dentsim (C) vs SciPy reference (solve_ivp DOP853), default case\n")
+    print("Per simulated second = per second of integrated time (settle + recorded).\n")
+    print("| quantity | dentsim (C) | SciPy reference | C / reference |")
+    print("|---|---|---|---|")
+    if not runs:
+        print("| wall time per simulated second | (not run) | %.4g s%s | |" % (ref_wps, scaled))
+        print("| wall time, 1 s default case | (not run) | %.4g s%s | |" % (ref_wall_1s, scaled))
+        print("| RHS evaluations per simulated second | (not run) | %.0f | |" % ref_rps)
+        a = ref["stats"]["ax"]
+        print("| RMS / peak / kurtosis of ax (%.3g s) | | %.5g m/s² / %.5g m/s² / %.4g | |"
+              % (ref["simulated_seconds"], a["rms"], a["peak"], a["kurtosis"]))
+        print("\ndentsim was not run: no comparison.")
+        return 2
+
+    free, pin = best(runs, "free"), best(runs, "pinned")
+    same = best(runs, "same") or pin or free
+    main_run = pin or free
+    lines = []
+
+    def timing_row(name, r):
+        s = r["summary"]
+        wps = s["wall_seconds"] / integrated(s)
+        lines.append("| wall time per simulated second, %s | %.4g s | %.4g s%s | %.4g× faster |"
+                     % (name, wps, ref_wps, scaled, ref_wps / wps))
+        return wps
+
+    wps_free = timing_row("best of %d, any core" % sum(r["label"] == "free" for r in runs),
+                          free) if free else None
+    wps_pin = timing_row("best of %d, taskset -c 0" % sum(r["label"] == "pinned" for r in runs),
+                         pin) if pin else None
+    s = main_run["summary"]
+    lines.append("| whole process (external clock, incl. start-up and writing files), "
+                 "per simulated second | %.4g s | | |" % (main_run["external"] / integrated(s)))
+    lines.append("| wall time, 1 s default case (%s) | %.4g s | %.4g s%s | %.4g× faster |"
+                 % ("taskset -c 0" if pin else "any core", s["wall_seconds"], ref_wall_1s,
+                    scaled, ref_wall_1s / s["wall_seconds"]))
+    c_rps = s["integrator"]["rhs_evaluations"] / integrated(s)
+    lines.append("| RHS evaluations per simulated second | %.4g | %.4g | %.3g |"
+                 % (c_rps, ref_rps, c_rps / ref_rps))
+    lines.append("| integrator | %s, %d steps, %d rejected | solve_ivp DOP853, %d segments | |"
+                 % (s["integrator"].get("method", "?"), s["integrator"].get("steps", 0),
+                    s["integrator"].get("rejected", 0), ref["segments"]))
+
+    cs, rs = same["summary"]["stats"]["ax"], ref["stats"]["ax"]
+    dur = duration_of(same["summary"])
+    worst = 0.0
+    for key, unit in (("rms", " m/s²"), ("peak", " m/s²"), ("kurtosis", ""),
+                      ("crest", ""), ("skewness", "")):
+        d = rel(cs[key], rs[key])
+        lines.append("| %s of ax over %.3g s | %.6g%s | %.6g%s | %+.3g %% |"
+                     % (key, dur, cs[key], unit, rs[key], unit, 100 * d))
+        if key == "rms":
+            worst = abs(d)
+
+    # sample-by-sample agreement (both sampled at t_k = t_settle + k / f_s)
+    wave = ""
+    ref_ax_path = os.path.join(work, "ref_ax.npy")
+    if os.path.exists(ref_ax_path) and os.path.exists(os.path.join(same["dir"], "signal.csv")):
+        ref_ax = np.load(ref_ax_path)[1]
+        _, c_ax = read_c_ax(same["dir"])
+        n = min(c_ax.size, ref_ax.size)
+        if n:
+            err = np.sqrt(np.mean((c_ax[:n] - ref_ax[:n]) ** 2)) / np.sqrt(np.mean(ref_ax[:n] ** 2))
+            lines.append("| waveform: RMS(ax_C − ax_ref) / RMS(ax_ref), %d samples | %.3g | | |"
+                         % (n, err))
+            if c_ax.size != ref_ax.size:
+                wave = "note: sample counts differ (C %d, reference %d)" % (c_ax.size, ref_ax.size)
+    print("\n".join(lines))
+
+    wall_1s = main_run["summary"]["wall_seconds"] * 1.0 / duration_of(main_run["summary"])
+    ratio = ref_wall_1s / wall_1s
+    print()
+    if wave:
+        print(wave)
+    print("target: 1 s of the default case in < %.2g s wall on one core: %.4g s -> %s"
+          % (TARGET_WALL, wall_1s, "met" if wall_1s < TARGET_WALL else "NOT met"))
+    print("target: >= %.0fx faster than the SciPy reference: %.0fx -> %s"
+          % (TARGET_RATIO, ratio, "met" if ratio >= TARGET_RATIO else "NOT met"))
+    print("acceptance: RMS(ax) within %.0f %%: %.3g %% -> %s"
+          % (100 * RMS_LIMIT, 100 * worst, "pass" if worst <= RMS_LIMIT else "FAIL"))
+    return 0 if worst <= RMS_LIMIT else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

@@ -1,0 +1,86 @@
+#!/bin/sh
+# bench/run.sh — dentsim (C) against the SciPy reference on the default case.
+#
+# Runs `dentsim run` on the embedded default case (1 s recorded) REPEAT times
+# on any core and REPEAT times pinned to core 0 (taskset -c 0), keeps the best
+# of each; runs bench/reference.py once (pinned, over REF_DURATION s) and
+# dentsim once more over the same duration if that differs from 1 s; then
+# bench/compare.py prints the side-by-side table.  Exit status: 0 if RMS(ax)
+# agrees within 1 %, 1 if not, 2 if something could not run.
+#
+# Environment: DENTSIM (default build/dentsim), PYTHON (default /usr/bin/python3,
+# which has numpy and scipy), REF_DURATION (default 1 s, about 25 s of Python),
+# REPEAT (default 3), KEEP=1 keeps the work directory, REF_ONLY=1 runs only
+# the reference.
+set -eu
+
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(dirname "$here")
+cd "$root"
+DENTSIM=${DENTSIM:-build/dentsim}
+PYTHON=${PYTHON:-/usr/bin/python3}
+REF_DURATION=${REF_DURATION:-1}
+REPEAT=${REPEAT:-3}
+REF_ONLY=${REF_ONLY:-0}
+
+work=$(mktemp -d "${TMPDIR:-/tmp}/dentsim-bench.XXXXXX")
+if [ "${KEEP:-0}" = 1 ]; then
+    echo "work directory: $work" >&2
+else
+    trap 'rm -rf "$work"' EXIT
+fi
+
+pin=""
+if command -v taskset >/dev/null 2>&1 && taskset -c 0 true 2>/dev/null; then
+    pin="taskset -c 0"
+fi
+
+now() { "$PYTHON" -c 'import time; print("%.9f" % time.time())'; }
+
+# c_run LABEL DIR DURATION [PREFIX...]: one dentsim run, external wall time
+# appended to times.txt.
+c_run() {
+    label=$1 dir=$2 dur=$3
+    shift 3
+    t0=$(now)
+    if ! "$@" "$DENTSIM" run --force -o "$dir" --set "simulation.duration=$dur" \
+            >"$dir.log" 2>&1; then
+        echo "bench: dentsim failed ($label):" >&2
+        cat "$dir.log" >&2
+        exit 2
+    fi
+    t1=$(now)
+    echo "$label $dir $("$PYTHON" -c "print($t1 - $t0)")" >>"$work/times.txt"
+}
+
+if [ "$REF_ONLY" != 1 ]; then
+    if [ ! -x "$DENTSIM" ]; then
+        echo "bench: $DENTSIM not found: build it first (make build) or set DENTSIM" >&2
+        exit 2
+    fi
+    i=1
+    while [ "$i" -le "$REPEAT" ]; do
+        echo "bench: dentsim, 1 s, run $i of $REPEAT (any core)" >&2
+        c_run free "$work/free$i" 1 env
+        if [ -n "$pin" ]; then
+            echo "bench: dentsim, 1 s, run $i of $REPEAT ($pin)" >&2
+            c_run pinned "$work/pin$i" 1 $pin
+        fi
+        i=$((i + 1))
+    done
+    if ! "$PYTHON" -c "import sys; sys.exit(0 if float('$REF_DURATION') == 1.0 else 1)"; then
+        echo "bench: dentsim, $REF_DURATION s (for the statistics)" >&2
+        c_run same "$work/same" "$REF_DURATION" ${pin:-env}
+    fi
+fi
+
+echo "bench: SciPy reference, $REF_DURATION s (takes about $("$PYTHON" -c \
+    "print(round(25 * float('$REF_DURATION') + 2))") s)" >&2
+OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 ${pin:-env} "$PYTHON" "$here/reference.py" \
+    --duration "$REF_DURATION" --out "$work/ref_ax.npy" >"$work/ref.json"
+
+set +e
+"$PYTHON" "$here/compare.py" "$work"
+rc=$?
+set -e
+exit $rc

@@ -1,0 +1,72 @@
+/* cmd_config.c — `dentsim config`: print the resolved configuration.
+ *
+ * Loads defaults, CONFIG and --set like every other subcommand and prints
+ * the result as JSON (SI values), or, with --markdown, the key table that is
+ * docs/config.md.  Writes no files. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "dentsim/params.h"
+
+static void help(FILE *out)
+{
+    fputs("usage: dentsim config [CONFIG] [--set section.key=value ...] [--markdown]\n\n"
+          "Print the configuration that CONFIG (no file: the embedded default) and the\n"
+          "--set overrides resolve to, as JSON in SI units, after validating it.\n"
+          "Exit status 2 and a message naming file, line and key on bad input.\n\n"
+          "  --set, -s K=V   override one key (dent2.key: the second dent)\n"
+          "  --markdown      print the table of every key (docs/config.md) instead\n"
+          "  --help, -h      this text\n",
+          out);
+}
+
+static int run(int argc, char **argv)
+{
+    cli_opts o;
+    memset(&o, 0, sizeof o);
+    bool markdown = false;
+    for (int i = 1; i < argc; i++) {
+        int r = cli_common_option(&o, argc, argv, &i);
+        if (r < 0)
+            return 2;
+        if (r > 0)
+            continue;
+        if (!strcmp(argv[i], "--markdown")) {
+            markdown = true;
+        } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
+            fprintf(stderr, "dentsim config: unknown option '%s' (see dentsim config --help)\n",
+                    argv[i]);
+            return 2;
+        } else if (o.config) {
+            fprintf(stderr, "dentsim config: only one CONFIG file may be given ('%s' and '%s')\n",
+                    o.config, argv[i]);
+            return 2;
+        } else {
+            o.config = argv[i];
+        }
+    }
+    if (o.help) {
+        help(stdout);
+        return 0;
+    }
+    if (markdown) {
+        ds_params_write_markdown(stdout);
+        return 0;
+    }
+    ds_config cfg;
+    int rc = cli_load_config(&cfg, &o);
+    if (rc != 0)
+        return rc;
+    char *text = ds_config_to_json(&cfg);
+    if (!text) {
+        fputs("dentsim config: out of memory\n", stderr);
+        return 1;
+    }
+    printf("%s\n", text);
+    free(text);
+    return 0;
+}
+
+const ds_command ds_command_config = {"config", "print the resolved configuration (JSON) or the key table",
+                                      run, help};

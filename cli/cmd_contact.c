@@ -1,0 +1,60 @@
+/* cmd_contact.c — `dentsim contact`: Hertz contact constants of the
+ * configured bearing by the exact route and the Hamrock–Brewe closed form
+ * (MODEL.md §3). */
+#include <stdio.h>
+
+#include "bearing_report.h"
+#include "cli.h"
+
+static void help(FILE *out)
+{
+    fprintf(out,
+            "usage: dentsim contact [CONFIG] [--set section.key=value ...] [--json]\n\n"
+            "Hertz point contact of a ball on each race (Q = K delta^1.5, K in N/m^1.5):\n"
+            "curvature sums, ellipticity kappa from the exact ellipticity equation\n"
+            "(complete elliptic integrals), the deflection constant delta*, the\n"
+            "stiffness of each contact and of both in series,\n"
+            "  K = (K_i^-2/3 + K_o^-2/3)^-3/2,\n"
+            "next to the Hamrock-Brewe closed form as a check (they agree to 1-3 %%).\n\n"
+            "  --json   print {inner_stiffness, outer_stiffness, stiffness,\n"
+            "           inner_ellipticity, outer_ellipticity, ..., approximate: {...},\n"
+            "           stiffness_used}\n");
+}
+
+static int run(int argc, char **argv)
+{
+    cli_opts o = {0};
+    int rc = cli_parse_simple(&o, argc, argv, "contact");
+    if (rc)
+        return rc;
+    if (o.help) {
+        help(stdout);
+        return 0;
+    }
+    ds_config cfg;
+    rc = cli_load_config(&cfg, &o);
+    if (rc)
+        return rc;
+    ds_contact ex, ap;
+    rc = report_contacts(&ex, &ap, &cfg.bearing, "contact");
+    if (rc)
+        return rc;
+    const double k_used = cfg.bearing.contact_stiffness > 0.0 ? cfg.bearing.contact_stiffness : ex.stiffness;
+    if (o.json) {
+        cJSON *j = report_contact_json(&ex);
+        cJSON *a = report_contact_json(&ap);
+        if (j && a) {
+            cJSON_AddItemToObject(j, "approximate", a);
+            a = NULL;
+            cJSON_AddNumberToObject(j, "stiffness_used", k_used);
+        }
+        cJSON_Delete(a);
+        return report_print_json(j, "contact");
+    }
+    printf("dentsim contact — %s\n\n", cfg.source);
+    report_contact(stdout, &ex, &ap, &cfg.bearing);
+    return 0;
+}
+
+const ds_command ds_command_contact = {
+    "contact", "Hertz contact stiffness and ellipticity (exact and closed form)", run, help};

@@ -1,0 +1,84 @@
+/* cmd_run.c — `dentsim run`: simulate one case into an output directory. */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+#include "dentsim/run.h"
+#include "progress.h"
+
+static void run_help(FILE *out)
+{
+    fprintf(out,
+            "usage: dentsim run [CONFIG] [--set section.key=value ...] [-o DIR] [--force]\n"
+            "                   [--stepper NAME] [--no-plots]\n\n"
+            "Simulate the bearing of CONFIG (no file: the embedded 6205 default with a dent\n"
+            "with shoulder on the outer race) and write, in DIR (default out/):\n"
+            "  signal.csv    t,x,y,ax,ay  (s, m, m/s^2; 5dof adds px,py,sensor), one row a sample\n"
+            "  forces.csv    t,Q0..Q{Z-1} (N), when output.forces = on\n"
+            "  summary.json  resolved configuration (SI), stiffness, frequencies, statistics,\n"
+            "                integrator counters, samples, sample_rate, wall_seconds\n"
+            "An existing run in DIR is kept unless --force.  On error nothing is written\n"
+            "(exit 2: bad input; exit 1: the simulation failed).\n"
+            "--stepper chooses the GSL stepper (rk8pd default; rkck, rkf45, rk4, rk2).\n");
+}
+
+static int run_main(int argc, char **argv)
+{
+    cli_opts o = {0};
+    const char *stepper = NULL;
+    for (int i = 1; i < argc; i++) {
+        int r = cli_common_option(&o, argc, argv, &i);
+        if (r < 0)
+            return 2;
+        if (r > 0)
+            continue;
+        if (!strcmp(argv[i], "--stepper") && i + 1 < argc) {
+            stepper = argv[++i];
+        } else if (argv[i][0] == '-' && argv[i][1]) {
+            fprintf(stderr, "dentsim run: unknown option '%s' (see dentsim run --help)\n", argv[i]);
+            return 2;
+        } else if (o.config) {
+            fprintf(stderr, "dentsim run: only one CONFIG file may be given\n");
+            return 2;
+        } else {
+            o.config = argv[i];
+        }
+    }
+    if (o.help) {
+        run_help(stdout);
+        return 0;
+    }
+    ds_config cfg;
+    int rc = cli_load_config(&cfg, &o);
+    if (rc)
+        return rc;
+    if (o.no_plots)
+        cfg.output.plots = false;
+    ds_run_options ro;
+    ds_run_options_default(&ro);
+    ro.outdir = o.outdir ? o.outdir : "out";
+    ro.force = o.force;
+    ro.stepper = stepper;
+    cli_progress bar;
+    cli_progress_init(&bar, "simulating");
+    ro.progress = cli_progress_update;
+    ro.progress_ctx = &bar;
+    ds_run_result res;
+    ds_error err;
+    ds_error_clear(&err);
+    int st = ds_run_case(&cfg, &ro, &res, &err);
+    cli_progress_done(&bar);
+    if (st)
+        return cli_fail("run", &err);
+    int col = 2;
+    printf("dentsim run: %ld samples at %.6g Hz in %s/ (%.3f s wall, %lu steps, %lu rhs evaluations)\n",
+           res.integrator.samples, cfg.simulation.sample_rate, ro.outdir, res.wall_seconds,
+           res.integrator.steps, res.integrator.rhs_evaluations);
+    printf("  %s: rms %.4g m/s^2, peak %.4g m/s^2, kurtosis %.3f; largest ball force %.1f N\n",
+           res.output_names[col], res.stats[col].rms, res.stats[col].peak,
+           res.stats[col].kurtosis, res.max_ball_force);
+    return 0;
+}
+
+const ds_command ds_command_run = {"run", "simulate a case: signal.csv, forces.csv, summary.json",
+                                   run_main, run_help};

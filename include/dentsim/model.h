@@ -1,0 +1,117 @@
+/* dentsim/model.h — the contact system and the models of motion built on it
+ * (MODEL.md §5–§7).
+ *
+ * Contact system (shared by every model).  With (X, Y) the displacement of
+ * the inner race relative to the outer race (m), ball j at angle phi_j(t):
+ *   delta_j = X cos phi_j + Y sin phi_j - P_d/2 + sum_dents e(s_j)     (m)
+ *   Q_j     = K delta_j^{3/2} if delta_j > 0, else 0                    (N)
+ *   f_x = sum_j Q_j cos phi_j,  f_y = sum_j Q_j sin phi_j               (N)
+ *
+ * A model is a const ds_model_type descriptor (one file each under
+ * src/model/): its generalised coordinates q (dofs of them, m) and the
+ * accelerations it gives for (t, q, v).  The state integrated is
+ * y = [q, v]; there is one right-hand side (src/model/rhs.c) for all models.
+ *   2dof:  m a_x + c v_x + f_x = F_r,   m a_y + c v_y + f_y = 0
+ *   5dof:  Sawalhi & Randall (MSSP 22 (2008) 1924), MODEL.md §7.
+ */
+#ifndef DENTSIM_MODEL_H
+#define DENTSIM_MODEL_H
+
+#include "dentsim/bearing.h"
+#include "dentsim/config.h"
+#include "dentsim/defect.h"
+#include "dentsim/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define DS_MAX_DOFS 5
+#define DS_MAX_OUTPUTS 8
+
+/* Slip: per-ball angular offsets (rad), piecewise constant, redrawn each time
+ * the ball passes the unloaded side (phi = pi), where it carries no load, so
+ * the jump moves no force.  Table of `passes` draws per ball. Immutable. */
+typedef struct ds_slip_table {
+    int passes;          /* draws per ball */
+    double *offset;      /* [ball * passes + pass], rad; NULL: no slip */
+    double max_offset;   /* max |offset|, rad */
+} ds_slip_table;
+
+typedef struct ds_system {
+    ds_geometry geo;
+    double stiffness;      /* K, N/m^1.5 */
+    double half_clearance; /* P_d/2, m */
+    double phi0;           /* angle of ball 0 at t = 0, rad */
+    double radial_load;    /* F_r, N, along +x */
+    int n_defects;
+    ds_defect *defects[DS_MAX_DENTS]; /* owned; "none" shapes are dropped */
+    double cos_j[DS_MAX_BALLS];       /* cos(2 pi j/Z) */
+    double sin_j[DS_MAX_BALLS];       /* sin(2 pi j/Z) */
+    ds_slip_table slip;
+} ds_system;
+
+/* Build the contact system of cfg: geometry, Hertz stiffness, defects with
+ * their envelope tables, slip table.  On failure everything is released. */
+int ds_system_init(ds_system *s, const ds_config *cfg, ds_error *err);
+void ds_system_free(ds_system *s);
+
+/* Angle of ball j at time t, rad, slip included. */
+double ds_system_ball_angle(const ds_system *s, int j, double t);
+
+/* Summed ball forces f_x, f_y (N) at relative displacement (X, Y) (m) and
+ * time t; q (may be NULL) receives each ball's contact force Q_j (N). */
+void ds_system_forces(const ds_system *s, double t, double x, double y, double *fx,
+                      double *fy, double *q);
+
+typedef struct ds_model ds_model;
+
+typedef struct ds_model_type {
+    const char *name;       /* value of model.type */
+    int dofs;               /* number of coordinates q, <= DS_MAX_DOFS */
+    int n_outputs;          /* columns written per sample */
+    const char *const *output_names; /* e.g. "x","y","ax","ay" */
+    const char *const *output_units; /* "m", "m/s^2" */
+    /* Accelerations a (m/s^2) of every coordinate at (t, q, v); q_ball (may
+     * be NULL) receives the ball forces. */
+    void (*accel)(const ds_model *m, double t, const double *q, const double *v, double *a,
+                  double *q_ball);
+    /* Bearing displacement (X, Y) of the inner race relative to the outer
+     * race for coordinates q. */
+    void (*relative)(const double *q, double *x, double *y);
+    /* A starting guess for the static coordinates from the bearing's static
+     * displacement (X, Y). */
+    void (*static_guess)(const ds_model *m, double x, double y, double *q);
+    /* Output columns from coordinates and accelerations. */
+    void (*outputs)(const double *q, const double *a, double *out);
+    /* Output column of a channel, -1 if the model has none. */
+    int (*channel_column)(ds_channel ch);
+    /* Angular frequency (rad/s) that scales each coordinate's velocity
+     * tolerance: atol_v[i] = atol * scale[i], so that positions and
+     * velocities are controlled to the same relative accuracy. */
+    void (*velocity_scales)(const ds_model *m, double *scale);
+} ds_model_type;
+
+struct ds_model {
+    const ds_model_type *type;
+    ds_system sys;
+    ds_model_params p;
+};
+
+extern const ds_model_type ds_model_2dof;
+extern const ds_model_type ds_model_5dof;
+
+/* The model of cfg, allocated and initialised; NULL and err on failure.
+ * Caller frees with ds_model_free (NULL is a no-op). */
+ds_model *ds_model_alloc(const ds_config *cfg, ds_error *err);
+void ds_model_free(ds_model *m);
+
+/* Static equilibrium of the model at t: coordinates q with zero velocity
+ * and zero acceleration (GSL multiroot, hybrid Powell), starting from the
+ * healthy bearing's load distribution. */
+int ds_model_equilibrium(const ds_model *m, double t, double *q, ds_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,64 @@
+/* dentsim/run.h — one simulated case from configuration to output directory.
+ *
+ * ds_run_case builds the model of a configuration, integrates it (sim.h) and
+ * streams the outputs into a directory:
+ *   signal.csv   t,x,y,ax,ay[,px,py,sensor]   (s, m, m/s^2), one row a sample
+ *   forces.csv   t,Q0..Q{Z-1}                 (N), when output.forces = on
+ *   summary.json the resolved configuration (SI), stiffness, characteristic
+ *                frequencies, statistics of every acceleration channel,
+ *                integrator counters, samples, sample_rate, wall_seconds
+ * Every file is written under a temporary name and renamed only when the
+ * whole run has succeeded; on failure nothing new is left behind (a
+ * directory the run created is removed again).  Memory stays flat: rows are
+ * written as they are computed and statistics are streamed.
+ */
+#ifndef DENTSIM_RUN_H
+#define DENTSIM_RUN_H
+
+#include <signal.h>
+#include <stdbool.h>
+
+#include "dentsim/bearing.h"
+#include "dentsim/config.h"
+#include "dentsim/moments.h"
+#include "dentsim/model.h"
+#include "dentsim/sim.h"
+#include "dentsim/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct ds_run_options {
+    const char *outdir;   /* directory to write; NULL: compute only, write nothing */
+    bool force;           /* replace an existing run in outdir */
+    bool write_signal;    /* write signal.csv (and forces.csv if configured) */
+    ds_progress_fn progress; /* may be NULL */
+    void *progress_ctx;
+    const char *stepper;  /* GSL stepper name, NULL: default */
+    const volatile sig_atomic_t *stop; /* may be NULL */
+} ds_run_options;
+
+typedef struct ds_run_result {
+    int n_outputs;
+    const char *output_names[DS_MAX_OUTPUTS];
+    ds_stats stats[DS_MAX_OUTPUTS]; /* per output column */
+    ds_sim_stats integrator;
+    ds_frequencies frequencies;
+    double stiffness;               /* K, N/m^1.5 */
+    double max_ball_force;          /* largest Q_j over the record, N */
+    double wall_seconds;            /* whole run, s */
+} ds_run_result;
+
+/* Defaults: write everything, no progress bar. */
+void ds_run_options_default(ds_run_options *o);
+
+/* Run cfg.  Returns DS_ERR_INPUT if outdir holds a run and !force (nothing
+ * touched), DS_ERR_NUMERIC on integration failure, DS_ERR_IO on write failure. */
+int ds_run_case(const ds_config *cfg, const ds_run_options *o, ds_run_result *res,
+                ds_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,242 @@
+/* dentsim/signal.h — signal analysis (MODEL.md §10): amplitude spectra,
+ * squared-envelope spectra, the fast kurtogram, statistics and bearing fault
+ * lines.
+ *
+ * Amplitude spectrum.  A record (or each segment) x_k, k = 0..N-1, is
+ * multiplied by the periodic Hann window w_k = 1/2 - 1/2 cos(2 pi k/N) and
+ * transformed, X_j = sum_k w_k x_k e^{-2 pi i jk/N}.  The single-sided,
+ * amplitude-corrected spectrum is A_j = c_j |X_j| / sum_k w_k with c_j = 2
+ * for 0 < j < N/2 and 1 at DC and Nyquist, so a sine of amplitude A centred
+ * on bin j shows A at bin j.  With segments of length L (Welch), the squared
+ * amplitudes of the segments are averaged and the square root taken.
+ *
+ * Squared-envelope spectrum (Randall & Antoni, MSSP 25 (2011) 485-520).  The
+ * analytic signal band-limited to [lo, hi] is z = IFFT(2 X 1_[lo,hi]) (negative
+ * frequencies and everything outside the band set to zero); the squared
+ * envelope |z|^2 minus its mean is transformed as above (whole record).
+ *
+ * Fast kurtogram (Antoni, MSSP 21 (2007) 108-124), binary tree variant with
+ * FFT-domain band filtering: level k (0..K) splits [0, fs/2] into 2^k bands
+ * [i fs/2^{k+1}, (i+1) fs/2^{k+1}]; each band's complex envelope c (shifted
+ * to baseband, sampled at about twice its bandwidth) gives the spectral
+ * kurtosis K = <|c|^4>/<|c|^2>^2 - 2 (0 for Gaussian noise, large for
+ * repetitive impulses).  The band with the largest K is chosen.
+ *
+ * Statistics (dentsim/moments.h): kurtosis is the normalised fourth central
+ * moment m4/m2^2, 3 for Gaussian noise (not the excess kurtosis), 1.5 for a
+ * sine; skewness is m3/m2^{3/2}.
+ *
+ * FFTW plans are created per call; plan creation and destruction are
+ * serialised by one mutex in src/signal/fft.c (FFTW's planner is not
+ * thread-safe, execution is), so all functions here may be called from
+ * several threads at once.  FFTW_ESTIMATE planning: results do not depend on
+ * timing.
+ */
+#ifndef DENTSIM_SIGNAL_H
+#define DENTSIM_SIGNAL_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "dentsim/bearing.h"
+#include "dentsim/moments.h"
+#include "dentsim/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---- amplitude spectrum -------------------------------------------------- */
+
+typedef struct ds_spectrum {
+    size_t n_bins;     /* bins j = 0..n_bins-1 at f_j = j df */
+    double df;         /* bin spacing, Hz */
+    double *amplitude; /* amplitude of a sinusoid at bin j, signal units; owned */
+} ds_spectrum;
+
+/* Amplitude spectrum of x (n samples at fs Hz) into s (previous contents are
+ * not freed).  segment = 0 or >= n: the whole record; otherwise segments of
+ * `segment` samples (>= 16) overlapping by `overlap` (fraction in [0, 0.95])
+ * are averaged.  On success s owns an array freed by ds_spectrum_free; on
+ * failure s is empty. */
+int ds_spectrum_amplitude(ds_spectrum *s, const double *x, size_t n, double fs, size_t segment,
+                          double overlap, ds_error *err);
+
+/* Release s's array and empty it; NULL or an empty spectrum is a no-op. */
+void ds_spectrum_free(ds_spectrum *s);
+
+/* Index of the largest bin with lo_hz <= f <= hi_hz (clipped to the
+ * spectrum); returns n_bins if the range holds no bin. */
+size_t ds_spectrum_peak(const ds_spectrum *s, double lo_hz, double hi_hz);
+
+/* ---- squared-envelope spectrum ----------------------------------------- */
+
+/* Squared-envelope spectrum of x over the band [lo_hz, hi_hz]
+ * (0 <= lo < hi <= fs/2, the band must hold at least one bin) into s, as the
+ * header explains.  Ownership as ds_spectrum_amplitude. */
+int ds_envelope_spectrum(ds_spectrum *s, const double *x, size_t n, double fs, double lo_hz,
+                         double hi_hz, ds_error *err);
+
+/* ---- fast kurtogram ------------------------------------------------------ */
+
+#define DS_KURTOGRAM_MAX_LEVEL 12
+
+typedef struct ds_kurtogram_options {
+    int levels;              /* deepest level K, 0..DS_KURTOGRAM_MAX_LEVEL; default 6 */
+    double min_bandwidth_hz; /* narrower bands are not candidates, Hz; 0: all */
+} ds_kurtogram_options;
+
+typedef struct ds_kurtogram {
+    int levels;         /* K: levels 0..K were computed */
+    double fs;          /* sample rate, Hz */
+    double *kurtosis;   /* level k, band i at [(1 << k) - 1 + i]; NaN if not a
+                           candidate (too narrow or empty); owned */
+    int best_level;     /* level of the chosen band */
+    int best_index;     /* band index within its level */
+    double best_lo_hz;  /* chosen band, Hz */
+    double best_hi_hz;
+    double best_kurtosis; /* its spectral kurtosis, 1 */
+} ds_kurtogram;
+
+/* Fast kurtogram of x (the mean is removed first).  opt may be NULL
+ * (defaults).  On success kg owns an array freed by ds_kurtogram_free. */
+int ds_kurtogram_compute(ds_kurtogram *kg, const double *x, size_t n, double fs,
+                         const ds_kurtogram_options *opt, ds_error *err);
+void ds_kurtogram_free(ds_kurtogram *kg);
+
+/* Spectral kurtosis K = <|c|^4>/<|c|^2>^2 - 2 of the complex envelope of x in
+ * [lo_hz, hi_hz] (same estimator as the kurtogram), for a band given by hand. */
+int ds_band_kurtosis(const double *x, size_t n, double fs, double lo_hz, double hi_hz,
+                     double *kurtosis, ds_error *err);
+
+/* ---- statistics ---------------------------------------------------------- */
+
+/* Statistics of x into s (the ds_stats of dentsim/moments.h, computed by
+ * its streaming moments, so a record analysed here and a run's summary
+ * agree): n >= 2 finite samples; a constant signal gives kurtosis and
+ * skewness 0. */
+int ds_stats_compute(ds_stats *s, const double *x, size_t n, ds_error *err);
+
+/* ---- fault lines ---------------------------------------------------------- */
+
+#define DS_FAULT_HARMONICS 3
+
+typedef enum ds_fault_family_id {
+    DS_FAULT_FTF = 0, /* cage */
+    DS_FAULT_BPFO,    /* outer race */
+    DS_FAULT_BPFI,    /* inner race (with shaft-speed sidebands) */
+    DS_FAULT_BSF,     /* ball, once per spin */
+    DS_FAULT_2BSF,    /* ball, twice per spin (hits both races) */
+    DS_FAULT_FAMILIES
+} ds_fault_family_id;
+
+typedef struct ds_fault_line {
+    double expected_hz; /* where the line should be, Hz */
+    double hz;          /* frequency of the strongest bin in the tolerance window, Hz */
+    double amplitude;   /* its envelope-spectrum amplitude, signal units^2 */
+    double median;      /* median of the spectrum within +-median_window around it,
+                           excluding the tolerance window, signal units^2 */
+    double ratio;       /* amplitude / median, 1 (0 if out of the spectrum) */
+} ds_fault_line;
+
+typedef struct ds_fault_family {
+    double base_hz;                              /* fundamental, Hz */
+    ds_fault_line harmonic[DS_FAULT_HARMONICS];  /* h = 1..3 times base_hz */
+    bool has_sidebands;                          /* BPFI only */
+    ds_fault_line lower[DS_FAULT_HARMONICS];     /* h base_hz - f_shaft */
+    ds_fault_line upper[DS_FAULT_HARMONICS];     /* h base_hz + f_shaft */
+    double score;       /* mean over harmonics of ln(ratio), 1 */
+    double support;     /* largest ratio among harmonics 2..3 and sidebands, 1 */
+    bool stands_out;    /* fundamental ratio >= threshold and support >= support_threshold */
+} ds_fault_family;
+
+typedef struct ds_fault_options {
+    double tolerance;         /* search window, fraction of the expected frequency; default 0.01 */
+    int min_bins;             /* window at least +- this many bins; default 2 */
+    double median_window;     /* median window, fraction; default 0.10 */
+    double threshold;         /* fundamental ratio that can stand out; default 4 */
+    double support_threshold; /* a harmonic or sideband must reach this; default 3 */
+} ds_fault_options;
+
+typedef struct ds_fault_report {
+    ds_fault_family family[DS_FAULT_FAMILIES];
+    double shaft_hz; /* Hz */
+    int strongest;   /* family whose fundamental has the largest ratio */
+    int verdict;     /* the family that stands out with the best score, or -1 (none) */
+} ds_fault_report;
+
+/* Search the envelope spectrum env for the fault families of f (harmonics
+ * 1..3, and for BPFI the +-f_shaft sidebands).  A family stands out when
+ * its fundamental reaches opt->threshold times the local median *and* one
+ * harmonic or sideband reaches opt->support_threshold — a single line is
+ * not evidence (CWRU records all hold a fixed tone near BPFI).  The verdict
+ * is the standing-out family with the best score.  opt may be NULL. */
+int ds_fault_lines_find(ds_fault_report *r, const ds_spectrum *env, const ds_frequencies *f,
+                        const ds_fault_options *opt, ds_error *err);
+
+/* "ftf", "bpfo", "bpfi", "bsf", "2bsf"; "none" for -1. */
+const char *ds_fault_family_key(int id);
+/* "cage", "outer race", "inner race", "ball", "ball (2x spin)"; "none" for -1. */
+const char *ds_fault_family_label(int id);
+
+/* ---- whole analysis -------------------------------------------------------- */
+
+typedef struct ds_analysis_options {
+    double band_lo_hz;        /* envelope band, Hz; lo = hi = 0: chosen by the kurtogram */
+    double band_hi_hz;
+    int kurtogram_levels;     /* 0: 6 */
+    double min_bandwidth_hz;  /* kurtogram candidates at least this wide, Hz;
+                                 0: 3 BPFI + 2 f_shaft when frequencies are known
+                                 (the squared envelope of a band B wide holds
+                                 only lines below B) */
+    size_t segment;           /* amplitude spectrum segment, samples; 0: whole record */
+} ds_analysis_options;
+
+typedef struct ds_analysis {
+    double fs;                 /* Hz */
+    size_t n;                  /* samples analysed */
+    ds_stats stats;
+    ds_spectrum spectrum;      /* amplitude spectrum; owned */
+    ds_spectrum envelope;      /* squared-envelope spectrum; owned */
+    double band_lo_hz;         /* envelope band used, Hz */
+    double band_hi_hz;
+    bool band_from_kurtogram;
+    int band_level;            /* kurtogram level of the band, -1 if given */
+    double band_kurtosis;      /* spectral kurtosis of the band, 1 */
+    double peak_hz;            /* strongest envelope line above 5 Hz, Hz */
+    double peak_amplitude;     /* signal units^2 */
+    bool have_faults;          /* frequencies were given: `faults` is filled */
+    ds_frequencies freqs;      /* Hz */
+    ds_fault_report faults;
+} ds_analysis;
+
+/* Statistics, amplitude spectrum, band choice (kurtogram unless opt gives a
+ * band), squared-envelope spectrum and, if freqs is not NULL, fault lines.
+ * opt may be NULL.  On success a owns two spectra: ds_analysis_free. */
+int ds_analysis_run(ds_analysis *a, const double *x, size_t n, double fs,
+                    const ds_frequencies *freqs, const ds_analysis_options *opt, ds_error *err);
+void ds_analysis_free(ds_analysis *a);
+
+/* The analysis as a JSON object text: "stats", "spectrum" {df_hz},
+ * "envelope" {band_hz [lo,hi], band_source, level, kurtosis, peak_hz,
+ * peak_amplitude, lines {family: {hz, expected_hz, amplitude,
+ * ratio_to_median, harmonics [...], sidebands}}}, "frequencies", "verdict",
+ * "verdict_label".  Caller frees with free(); NULL if out of memory. */
+char *ds_analysis_to_json(const ds_analysis *a);
+
+/* Write DIR/spectrum.csv and DIR/envelope.csv (header f_hz,amplitude; the
+ * envelope up to the band width, above which it holds nothing), each
+ * atomically.  DIR must exist. */
+int ds_analysis_write_spectra(const ds_analysis *a, const char *dir, ds_error *err);
+
+/* For `run`: analyse x and write DIR/spectrum.csv and DIR/envelope.csv.
+ * freqs and opt may be NULL; if `out` is not NULL the analysis is returned
+ * there (caller frees with ds_analysis_free), else it is freed. */
+int ds_signal_write_spectra(const char *dir, const double *x, size_t n, double fs,
+                            const ds_frequencies *freqs, const ds_analysis_options *opt,
+                            ds_analysis *out, ds_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,75 @@
+/* dentsim/sim.h — time integration of a model (MODEL.md §8).
+ *
+ * The state y = [q, v] of a model (model.h) is integrated with a GSL
+ * embedded Runge–Kutta stepper (gsl_odeiv2; rk8pd, Prince & Dormand 1981,
+ * by default — chosen by measurement, see docs/model.md) under the scaled
+ * error control
+ *   |err_i| <= atol s_i + rtol |y_i|,   s_i = 1 (positions), omega_i (velocities)
+ * from the static equilibrium of the healthy bearing at rest, through the
+ * settle time (discarded), then sampling exactly at t_k = t_settle + k/f_s.
+ * The step never jumps over a defect: outside every defect zone a step ends
+ * no later than the next entry of a ball into a zone; inside a zone the step
+ * is capped to DS_SIM_STEP_FRACTION of the time a ball takes to cross the
+ * defect's narrowest feature.  Elsewhere the error control alone decides.
+ */
+#ifndef DENTSIM_SIM_H
+#define DENTSIM_SIM_H
+
+#include <signal.h>
+#include <stdbool.h>
+
+#include "dentsim/model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define DS_SIM_STEP_FRACTION 0.25
+
+/* Called for every output sample k at time t (s, from the start of the
+ * simulation, settle included) with the model's output columns and, when
+ * requested, each ball's contact force (N).  A non-zero return stops the run
+ * with that status. */
+typedef int (*ds_sample_fn)(void *ctx, long k, double t, const double *out,
+                            const double *q_ball);
+/* Progress, fraction of simulated time done in [0, 1]. */
+typedef void (*ds_progress_fn)(void *ctx, double fraction);
+
+typedef struct ds_sim_request {
+    const ds_model *model;
+    double settle_time;   /* s */
+    double duration;      /* s */
+    double sample_rate;   /* Hz: the rate samples are delivered at */
+    double rtol;          /* 1 */
+    double atol;          /* m */
+    const char *stepper;  /* GSL stepper name (rk8pd, rkck, rkf45, rk4, rk2); NULL: rk8pd */
+    const double *initial;/* 2·dofs state at t = 0; NULL: the static equilibrium */
+    bool want_ball_forces;
+    ds_sample_fn sample;
+    void *sample_ctx;
+    ds_progress_fn progress; /* may be NULL */
+    void *progress_ctx;
+    const volatile sig_atomic_t *stop; /* may be NULL; non-zero stops the run */
+} ds_sim_request;
+
+typedef struct ds_sim_stats {
+    char method[16];            /* stepper name */
+    unsigned long steps;        /* accepted + rejected step attempts by evolve */
+    unsigned long rejected;     /* rejected steps */
+    unsigned long rhs_evaluations;
+    long samples;               /* samples delivered */
+} ds_sim_stats;
+
+/* Run the request.  On a non-finite state, a step-size collapse or an
+ * integrator failure returns DS_ERR_NUMERIC with the simulated time and the
+ * cause in err; samples already delivered stay delivered (the caller decides
+ * what to keep). */
+int ds_simulate(const ds_sim_request *rq, ds_sim_stats *stats, ds_error *err);
+
+/* Number of samples a duration gives at a rate: round(duration · rate). */
+long ds_sim_sample_count(double duration, double rate);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

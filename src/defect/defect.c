@@ -1,0 +1,157 @@
+/* defect.c — a defect instance: shape, race, tabulated envelope, and where
+ * the balls meet it (MODEL.md §4; see dentsim/defect.h).
+ *
+ * Invariant: immutable after ds_defect_alloc; `zone` is the half-width
+ * beyond which ds_defect_eval returns 0 (the table's half-width, or the
+ * profile's extent with the envelope off). */
+#include "dentsim/defect.h"
+
+#include <gsl/gsl_math.h> /* M_PI */
+#include <math.h>
+#include <stdlib.h>
+
+#include "envelope.h"
+
+struct ds_defect {
+    const ds_defect_type *type;
+    ds_dent_params p;      /* copy of the parameters */
+    ds_race race;
+    double race_radius;    /* R: R_o or R_i, m */
+    double rolling_radius; /* R_x: r_b (1 + gamma) outer, r_b (1 - gamma) inner, m */
+    double shaft_speed;    /* omega_s, rad/s */
+    double relative_rate;  /* d(phi - theta_d)/dt of a ball, rad/s */
+    double zone;           /* m; 0 for shape none */
+    double narrowest;      /* m */
+    bool table;            /* envelope tabulated (else e = z, direct) */
+    ds_envelope env;
+};
+
+static int check_common(const ds_dent_params *p, const ds_geometry *g, ds_error *err)
+{
+    if (!(g->ball_radius > 0.0) || !(g->inner_radius > 0.0) || !(g->outer_radius > 0.0) ||
+        !(g->gamma > 0.0 && g->gamma < 1.0) || g->balls < 1)
+        return ds_error_set(err, DS_ERR_INPUT,
+                            "defect: the bearing geometry is invalid (ball radius %g m, race "
+                            "radii %g m and %g m, gamma %g, %d balls)",
+                            g->ball_radius, g->inner_radius, g->outer_radius, g->gamma, g->balls);
+    if (p->race != DS_RACE_OUTER && p->race != DS_RACE_INNER)
+        return ds_error_set(err, DS_ERR_INPUT, "dent.race must be outer or inner");
+    if (!isfinite(p->position))
+        return ds_error_set(err, DS_ERR_INPUT, "dent.position must be a finite angle");
+    return DS_OK;
+}
+
+/* The dent must leave room between balls: D_d <= half the ball spacing arc
+ * pi R / Z, and the zone must not wrap around the race. */
+static int check_size(const ds_defect *d, int balls, ds_error *err)
+{
+    double half_spacing = M_PI * d->race_radius / balls;
+    if (d->p.diameter > half_spacing)
+        return ds_error_set(err, DS_ERR_INPUT,
+                            "dent.diameter = %g m is wider than half the ball spacing on the %s "
+                            "race, pi R/Z = %g m: use a smaller dent.diameter",
+                            d->p.diameter, d->race == DS_RACE_OUTER ? "outer" : "inner",
+                            half_spacing);
+    if (d->zone >= M_PI * d->race_radius)
+        return ds_error_set(err, DS_ERR_INPUT,
+                            "dent: the disturbed zone (half-width %g m) exceeds half the race "
+                            "circumference %g m: reduce dent.shoulder_width or dent.diameter",
+                            d->zone, M_PI * d->race_radius);
+    return DS_OK;
+}
+
+static int setup(ds_defect *d, const ds_dent_params *p, const ds_geometry *g, ds_error *err)
+{
+    d->type = ds_defect_type_find(p->shape);
+    if (!d->type)
+        return ds_error_set(err, DS_ERR_INPUT,
+                            "dent.shape = '%s' is not a known shape (dent, rectangular, none)",
+                            p->shape);
+    int st = check_common(p, g, err);
+    if (st)
+        return st;
+    d->p = *p;
+    d->race = p->race;
+    bool outer = p->race == DS_RACE_OUTER;
+    d->race_radius = outer ? g->outer_radius : g->inner_radius;
+    d->rolling_radius = g->ball_radius * (outer ? 1.0 + g->gamma : 1.0 - g->gamma);
+    d->shaft_speed = g->shaft_speed;
+    d->relative_rate = outer ? g->cage_speed : g->cage_speed - g->shaft_speed;
+    if (d->type->validate && (st = d->type->validate(p, d->race_radius, err)))
+        return st;
+    d->narrowest = d->type->narrowest(p);
+    if (ds_defect_is_none(d))
+        return DS_OK;
+    double h0;
+    d->zone = p->ball_envelope ? ds_envelope_zone(d->type, p, d->rolling_radius, &h0)
+                               : d->type->extent(p);
+    if ((st = check_size(d, g->balls, err)))
+        return st;
+    if (!p->ball_envelope)
+        return DS_OK;
+    if ((st = ds_envelope_tabulate(&d->env, d->type, p, d->rolling_radius, err)))
+        return st;
+    d->table = true;
+    d->zone = d->env.zone; /* the table's exact half-width */
+    return DS_OK;
+}
+
+ds_defect *ds_defect_alloc(const ds_dent_params *p, const ds_geometry *g, ds_error *err)
+{
+    ds_defect *d = calloc(1, sizeof *d);
+    if (!d) {
+        ds_error_set(err, DS_ERR_NOMEM, "defect: out of memory");
+        return NULL;
+    }
+    if (setup(d, p, g, err) != DS_OK) {
+        if (p->line > 0)
+            ds_error_prefix(err, "[dent] at line %d", p->line);
+        ds_defect_free(d);
+        return NULL;
+    }
+    return d;
+}
+
+void ds_defect_free(ds_defect *d)
+{
+    if (!d)
+        return;
+    ds_envelope_free(&d->env);
+    free(d);
+}
+
+double ds_defect_eval(const ds_defect *d, double s)
+{
+    if (!(fabs(s) < d->zone))
+        return 0.0; /* flat race (also: shape none, zone 0) */
+    if (d->table)
+        return ds_envelope_eval(&d->env, s);
+    return d->type->profile(&d->p, s);
+}
+
+double ds_defect_profile(const ds_defect *d, double s) { return d->type->profile(&d->p, s); }
+double ds_defect_zone(const ds_defect *d) { return d->zone; }
+double ds_defect_narrowest(const ds_defect *d) { return d->narrowest; }
+double ds_defect_grid_step(const ds_defect *d) { return d->table ? d->env.h : 0.0; }
+double ds_defect_grid_error(const ds_defect *d) { return d->table ? d->env.error : 0.0; }
+ds_race ds_defect_race(const ds_defect *d) { return d->race; }
+double ds_defect_race_radius(const ds_defect *d) { return d->race_radius; }
+double ds_defect_rolling_radius(const ds_defect *d) { return d->rolling_radius; }
+double ds_defect_relative_rate(const ds_defect *d) { return d->relative_rate; }
+const ds_dent_params *ds_defect_params(const ds_defect *d) { return &d->p; }
+bool ds_defect_is_none(const ds_defect *d) { return d->type->extent(&d->p) <= 0.0; }
+
+double ds_defect_angle(const ds_defect *d, double t)
+{
+    return d->race == DS_RACE_OUTER ? d->p.position : d->p.position + d->shaft_speed * t;
+}
+
+double ds_defect_arc(const ds_defect *d, double phi, double t)
+{
+    return d->race_radius * ds_angle_wrap(phi - ds_defect_angle(d, t));
+}
+
+double ds_defect_crossing_speed(const ds_defect *d)
+{
+    return d->race_radius * fabs(d->relative_rate);
+}

@@ -1,0 +1,100 @@
+/* shape_dent.c — the dent with shoulders of MODEL.md §4 (the paper's shape).
+ *
+ *   z_dent(s)     = -H_d cos(pi s / (2a))          for |s| <= a, a = D_d/2
+ *   z_shoulder(s) =  H_s exp(-| |s| - s_s | / l_s) (two crests at s = +-s_s)
+ *   z(s)          =  z_dent(s) + z_shoulder(s)
+ *
+ * H_s = 0 is the earlier dent model without shoulder.  The shoulder's
+ * exponential tail is cut where it falls below DS_DENT_TAIL (1e-12 m):
+ * extent = s_s + l_s ln(H_s / 1e-12 m), and z = 0 beyond, so the profile
+ * has a compact support of half-width extent (a when H_s = 0).
+ *
+ * Narrowest feature: min(D_d, 2 l_s) with a shoulder (the crest's width
+ * between its e^-1 points is 2 l_s), D_d without.
+ */
+#include <gsl/gsl_math.h> /* M_PI */
+#include <math.h>
+
+#include "dentsim/defect.h"
+
+#define DS_DENT_TAIL 1e-12 /* m: shoulder height below which z is taken as 0 */
+
+static bool has_shoulder(const ds_dent_params *p) { return p->shoulder_height > DS_DENT_TAIL; }
+
+static double dent_extent(const ds_dent_params *p)
+{
+    double a = 0.5 * p->diameter;
+    if (!has_shoulder(p))
+        return a;
+    double e = p->shoulder_location + p->shoulder_width * log(p->shoulder_height / DS_DENT_TAIL);
+    return e > a ? e : a;
+}
+
+static double dent_profile(const ds_dent_params *p, double s)
+{
+    double as = fabs(s);
+    double a = 0.5 * p->diameter;
+    double z = 0.0;
+    if (as <= a)
+        z = -p->depth * cos(M_PI * as / (2.0 * a));
+    if (has_shoulder(p) && as <= dent_extent(p))
+        z += p->shoulder_height * exp(-fabs(as - p->shoulder_location) / p->shoulder_width);
+    return z;
+}
+
+static double dent_narrowest(const ds_dent_params *p)
+{
+    double w = p->diameter;
+    if (has_shoulder(p) && 2.0 * p->shoulder_width < w)
+        w = 2.0 * p->shoulder_width;
+    return w;
+}
+
+static double dent_curvature(const ds_dent_params *p)
+{
+    double k = M_PI / p->diameter; /* pi / (2a) */
+    double c = p->depth * k * k;
+    if (has_shoulder(p)) {
+        double cs = p->shoulder_height / (p->shoulder_width * p->shoulder_width);
+        if (cs > c)
+            c = cs;
+    }
+    return c;
+}
+
+static int dent_validate(const ds_dent_params *p, double race_radius, ds_error *err)
+{
+    (void)race_radius;
+    if (!(p->diameter > 0.0) || !isfinite(p->diameter))
+        return ds_error_set(err, DS_ERR_INPUT,
+                            "dent.diameter = %g m must be a finite length > 0", p->diameter);
+    if (!(p->depth > 0.0) || !isfinite(p->depth))
+        return ds_error_set(err, DS_ERR_INPUT,
+                            "dent.depth = %g m must be a finite length > 0", p->depth);
+    if (!(p->shoulder_height >= 0.0) || !isfinite(p->shoulder_height))
+        return ds_error_set(err, DS_ERR_INPUT,
+                            "dent.shoulder_height = %g m must be a finite length >= 0 "
+                            "(0: no shoulder)", p->shoulder_height);
+    if (!has_shoulder(p))
+        return DS_OK; /* shoulder location and width are unused */
+    if (!(p->shoulder_width > 0.0) || !isfinite(p->shoulder_width))
+        return ds_error_set(err, DS_ERR_INPUT,
+                            "dent.shoulder_width = %g m must be a finite length > 0 when "
+                            "dent.shoulder_height > 0", p->shoulder_width);
+    if (!(p->shoulder_location >= 0.5 * p->diameter) || !isfinite(p->shoulder_location))
+        return ds_error_set(err, DS_ERR_INPUT,
+                            "dent.shoulder_location = %g m lies inside the dent: it must be "
+                            ">= dent.diameter/2 = %g m (the crest sits on the rim or outside)",
+                            p->shoulder_location, 0.5 * p->diameter);
+    return DS_OK;
+}
+
+const ds_defect_type ds_shape_dent = {
+    .name = "dent",
+    .summary = "sinusoidal dent -H_d cos(pi s/D_d) with two exponential shoulders (MODEL.md §4)",
+    .profile = dent_profile,
+    .extent = dent_extent,
+    .narrowest = dent_narrowest,
+    .validate = dent_validate,
+    .curvature = dent_curvature,
+};

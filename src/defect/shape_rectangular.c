@@ -1,0 +1,43 @@
+/* shape_rectangular.c — a rectangular spall: z = -H_d for |s| <= a (a = D_d/2).
+ *
+ * The common flat-bottomed spall of the literature.  Its edges are
+ * discontinuous (z jumps from 0 to -H_d at |s| = a): with the envelope on the
+ * ball rolls over the edge corners, so e stays continuous; with the envelope
+ * off the displacement steps, which an adaptive integrator only resolves
+ * because the step is capped inside the zone.  The shoulder keys are ignored.
+ * Narrowest feature: D_d.  extent: a.
+ */
+#include <math.h>
+
+#include "dentsim/defect.h"
+
+static double rect_profile(const ds_dent_params *p, double s)
+{
+    return fabs(s) <= 0.5 * p->diameter ? -p->depth : 0.0;
+}
+
+static double rect_extent(const ds_dent_params *p) { return 0.5 * p->diameter; }
+
+static double rect_narrowest(const ds_dent_params *p) { return p->diameter; }
+
+static int rect_validate(const ds_dent_params *p, double race_radius, ds_error *err)
+{
+    (void)race_radius;
+    if (!(p->diameter > 0.0) || !isfinite(p->diameter))
+        return ds_error_set(err, DS_ERR_INPUT,
+                            "dent.diameter = %g m must be a finite length > 0", p->diameter);
+    if (!(p->depth > 0.0) || !isfinite(p->depth))
+        return ds_error_set(err, DS_ERR_INPUT,
+                            "dent.depth = %g m must be a finite length > 0", p->depth);
+    return DS_OK;
+}
+
+const ds_defect_type ds_shape_rectangular = {
+    .name = "rectangular",
+    .summary = "rectangular spall: z = -H_d over the width D_d (discontinuous edges)",
+    .profile = rect_profile,
+    .extent = rect_extent,
+    .narrowest = rect_narrowest,
+    .validate = rect_validate,
+    .curvature = NULL, /* z'' = 0 where smooth; the edges are covered by the kink estimate */
+};

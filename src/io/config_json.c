@@ -1,0 +1,87 @@
+/* config_json.c — the resolved configuration as JSON (see ds_config_to_json).
+ *
+ * Walks the parameter table, so every key appears under its INI section
+ * with its SI value: numbers as numbers, switches as true/false, choices
+ * as their words, and a special word (contact_stiffness "computed",
+ * noise_snr "off") as null.  Dents form the array "dents". */
+#include "io/params_table.h"
+
+#include <cjson/cJSON.h>
+#include <stdbool.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* cJSON prints 15 significant digits when they round-trip only to within
+ * its epsilon; print the shortest text that reads back exactly instead. */
+static cJSON *exact_number(double v)
+{
+    char text[40];
+    for (int digits = 15; digits <= 17; digits++) {
+        snprintf(text, sizeof text, "%.*g", digits, v);
+        if (strtod(text, NULL) == v)
+            break;
+    }
+    return cJSON_CreateRaw(text);
+}
+
+static cJSON *value_json(const ds_param *p, const void *src)
+{
+    char text[64];
+    switch (p->store) {
+    case DS_STORE_DOUBLE: {
+        double v = *(const double *)src;
+        if (p->special && v == p->special_value)
+            return cJSON_CreateNull();
+        return exact_number(v);
+    }
+    case DS_STORE_INT: return cJSON_CreateNumber((double)*(const int *)src);
+    case DS_STORE_ULONG: return cJSON_CreateNumber((double)*(const unsigned long *)src);
+    case DS_STORE_BOOL: return cJSON_CreateBool(*(const bool *)src);
+    case DS_STORE_ENUM:
+    case DS_STORE_SHAPE:
+        ds_param_format(p, src, text, sizeof text);
+        return cJSON_CreateString(text);
+    }
+    return cJSON_CreateNull();
+}
+
+/* Add every row of `section` to obj, reading from cfg (dent rows: dent i). */
+static bool add_section(cJSON *obj, const char *section, const ds_config *cfg, int dent)
+{
+    for (size_t i = 0; i < ds_params_count; i++) {
+        const ds_param *p = &ds_params[i];
+        if (strcmp(p->section, section))
+            continue;
+        cJSON *v = value_json(p, ds_param_address_const(p, cfg, dent));
+        if (!v || !cJSON_AddItemToObject(obj, p->key, v)) {
+            cJSON_Delete(v);
+            return false;
+        }
+    }
+    return true;
+}
+
+char *ds_config_to_json(const ds_config *cfg)
+{
+    cJSON *root = cJSON_CreateObject();
+    bool ok = root != NULL;
+    for (int s = 0; ok && ds_param_sections[s]; s++) {
+        const char *sec = ds_param_sections[s];
+        if (!strcmp(sec, "dent")) {
+            cJSON *arr = cJSON_AddArrayToObject(root, "dents");
+            ok = arr != NULL;
+            for (int d = 0; ok && d < cfg->n_dents; d++) {
+                cJSON *o = cJSON_CreateObject();
+                ok = o && cJSON_AddItemToArray(arr, o) && add_section(o, "dent", cfg, d);
+            }
+            continue;
+        }
+        cJSON *o = cJSON_AddObjectToObject(root, sec);
+        ok = o && add_section(o, sec, cfg, 0);
+    }
+    ok = ok && cJSON_AddStringToObject(root, "source", cfg->source);
+    char *text = ok ? cJSON_Print(root) : NULL;
+    cJSON_Delete(root);
+    return text;
+}

@@ -1,0 +1,132 @@
+/* config_validate.c — cross-field checks of a loaded configuration
+ * (see ds_config_validate in dentsim/params.h).
+ *
+ * Single values were already checked against their bounds by the table;
+ * here are the checks that involve several keys.  Each message names the
+ * configuration source, the keys and, for a dent, its [dent] header line. */
+#include "io/params_table.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "dentsim/defect.h"
+
+#define DS_PI 3.14159265358979323846
+
+static int check_geometry(const ds_config *cfg, ds_error *err)
+{
+    const ds_bearing_params *b = &cfg->bearing;
+    if (b->ball_diameter >= b->pitch_diameter)
+        return ds_error_set(err, DS_ERR_INPUT,
+                            "%s: bearing.ball_diameter = %g m must be smaller than "
+                            "bearing.pitch_diameter = %g m: the ball would not fit in the annulus "
+                            "(inner race radius R_i = (d_m - D)/2 = %g m <= 0)",
+                            cfg->source, b->ball_diameter, b->pitch_diameter,
+                            0.5 * (b->pitch_diameter - b->ball_diameter));
+    if (b->inner_groove_ratio <= 0.5 || b->outer_groove_ratio <= 0.5)
+        return ds_error_set(err, DS_ERR_INPUT,
+                            "%s: bearing.inner_groove_ratio = %g and bearing.outer_groove_ratio = "
+                            "%g must both exceed 0.5 (a groove no wider than the ball)",
+                            cfg->source, b->inner_groove_ratio, b->outer_groove_ratio);
+    if (b->clearance >= b->ball_diameter)
+        return ds_error_set(err, DS_ERR_INPUT,
+                            "%s: bearing.clearance = %g m must be smaller than "
+                            "bearing.ball_diameter = %g m",
+                            cfg->source, b->clearance, b->ball_diameter);
+    return DS_OK;
+}
+
+static void dent_where(const ds_config *cfg, int i, char *buf, size_t n)
+{
+    if (cfg->dents[i].line > 0)
+        snprintf(buf, n, "%s: dent %d ([dent] on line %d)", cfg->source, i + 1,
+                 cfg->dents[i].line);
+    else
+        snprintf(buf, n, "%s: dent %d", cfg->source, i + 1);
+}
+
+/* Rule: a dent may cover at most half of the ball spacing arc on its race,
+ * D_d <= 0.5 * 2 pi R / Z, so that no two balls are ever inside one dent and
+ * the contact stays a perturbation of the healthy load distribution. */
+static int check_dent(const ds_config *cfg, int i, ds_error *err)
+{
+    const ds_dent_params *d = &cfg->dents[i];
+    const ds_bearing_params *b = &cfg->bearing;
+    char where[400];
+    dent_where(cfg, i, where, sizeof where);
+    const ds_defect_type *t = ds_defect_type_find(d->shape);
+    if (!t)
+        return ds_error_set(err, DS_ERR_INPUT, "%s: dent.shape = '%s' is not a registered shape",
+                            where, d->shape);
+    if (!strcmp(d->shape, "none"))
+        return DS_OK;
+    if (d->diameter <= 0)
+        return ds_error_set(err, DS_ERR_INPUT, "%s: dent.diameter = %g m must be > 0 for shape %s",
+                            where, d->diameter, d->shape);
+    if (d->depth <= 0)
+        return ds_error_set(err, DS_ERR_INPUT, "%s: dent.depth = %g m must be > 0 for shape %s",
+                            where, d->depth, d->shape);
+    if (d->shoulder_height < 0)
+        return ds_error_set(err, DS_ERR_INPUT, "%s: dent.shoulder_height = %g m must be >= 0",
+                            where, d->shoulder_height);
+    if (!strcmp(d->shape, "dent")) {
+        if (d->shoulder_width <= 0)
+            return ds_error_set(err, DS_ERR_INPUT,
+                                "%s: dent.shoulder_width = %g m must be > 0 for shape dent", where,
+                                d->shoulder_width);
+        if (d->shoulder_location < 0.5 * d->diameter)
+            return ds_error_set(err, DS_ERR_INPUT,
+                                "%s: dent.shoulder_location = %g m puts the shoulder inside the "
+                                "dent: it must be >= dent.diameter/2 = %g m",
+                                where, d->shoulder_location, 0.5 * d->diameter);
+    }
+    double radius = d->race == DS_RACE_INNER ? 0.5 * (b->pitch_diameter - b->ball_diameter)
+                                             : 0.5 * (b->pitch_diameter + b->ball_diameter);
+    double limit = 0.5 * (2.0 * DS_PI * radius / b->balls);
+    if (d->diameter > limit)
+        return ds_error_set(err, DS_ERR_INPUT,
+                            "%s: dent.diameter = %g m is too wide: it must be <= half the ball "
+                            "spacing arc on the %s race, 0.5 * 2 pi R / Z = %g m (R = %g m, Z = %d)",
+                            where, d->diameter, d->race == DS_RACE_INNER ? "inner" : "outer",
+                            limit, radius, b->balls);
+    if (t->validate && t->validate(d, radius, err) != DS_OK)
+        return ds_error_prefix(err, "%s", where);
+    return DS_OK;
+}
+
+static int check_simulation(const ds_config *cfg, ds_error *err)
+{
+    const ds_simulation_params *s = &cfg->simulation;
+    if (s->settle_time < 0)
+        return ds_error_set(err, DS_ERR_INPUT, "%s: simulation.settle_time = %g s must be >= 0",
+                            cfg->source, s->settle_time);
+    if (s->internal_rate != 0 && s->internal_rate < s->sample_rate)
+        return ds_error_set(err, DS_ERR_INPUT,
+                            "%s: simulation.internal_rate = %g Hz must be 0 (automatic) or >= "
+                            "simulation.sample_rate = %g Hz",
+                            cfg->source, s->internal_rate, s->sample_rate);
+    static const char *const ch[] = {"ax", "ay", "px", "py", "sensor"};
+    ds_channel c = cfg->output.channel;
+    if ((c == DS_CHANNEL_PX || c == DS_CHANNEL_PY || c == DS_CHANNEL_SENSOR) &&
+        cfg->model.type != DS_MODEL_5DOF)
+        return ds_error_set(err, DS_ERR_INPUT,
+                            "%s: output.channel = %s needs model.type = 5dof (the 2dof model has "
+                            "only ax and ay)",
+                            cfg->source, ch[c]);
+    return DS_OK;
+}
+
+int ds_config_validate(const ds_config *cfg, ds_error *err)
+{
+    if (cfg->n_dents < 0 || cfg->n_dents > DS_MAX_DENTS)
+        return ds_error_set(err, DS_ERR_INPUT, "%s: %d dents; at most %d are accepted",
+                            cfg->source, cfg->n_dents, DS_MAX_DENTS);
+    int st = check_geometry(cfg, err);
+    if (st != DS_OK)
+        return st;
+    for (int i = 0; i < cfg->n_dents; i++)
+        if ((st = check_dent(cfg, i, err)) != DS_OK)
+            return st;
+    return check_simulation(cfg, err);
+}

@@ -1,0 +1,184 @@
+/* recording_csv.c — one column of a CSV file with a header row
+ * (dentsim/recording.h).  Lines starting with '#' before the header are
+ * comments.  The sample rate comes from the caller, else from a column
+ * named t or time (which must be uniformly sampled to 1 %). */
+#include "dentsim/recording.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define MAX_COLUMNS 64
+
+/* Split line (modified in place) at commas; trims blanks and quotes. */
+static int split(char *line, char **field, int max)
+{
+    int n = 0;
+    for (char *p = line; n < max;) {
+        char *end = strchr(p, ',');
+        if (end)
+            *end = '\0';
+        while (isspace((unsigned char)*p) || *p == '"')
+            p++;
+        char *q = p + strlen(p);
+        while (q > p && (isspace((unsigned char)q[-1]) || q[-1] == '"'))
+            *--q = '\0';
+        field[n++] = p;
+        if (!end)
+            break;
+        p = end + 1;
+    }
+    return n;
+}
+
+static bool is_time(const char *name) { return !strcmp(name, "t") || !strcmp(name, "time"); }
+
+/* Column indices of the signal and of time (-1 if none). */
+static int pick_columns(char **names, int nf, const char *want, int *col, int *tcol,
+                        const char *path, ds_error *err)
+{
+    *col = *tcol = -1;
+    for (int i = 0; i < nf; i++) {
+        if (is_time(names[i]) && *tcol < 0)
+            *tcol = i;
+        if (want ? !strcmp(names[i], want) : (*col < 0 && !is_time(names[i])))
+            *col = i;
+    }
+    if (*col >= 0)
+        return DS_OK;
+    char list[512] = "";
+    for (int i = 0; i < nf; i++)
+        snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s", i ? ", " : "", names[i]);
+    return ds_error_set(err, DS_ERR_INPUT, "%s: no column '%s'; its columns are: %s", path,
+                        want ? want : "(signal)", list);
+}
+
+typedef struct column_data {
+    double *x, *t;
+    size_t n, cap;
+} column_data;
+
+static int push(column_data *d, double x, double t)
+{
+    if (d->n == d->cap) {
+        size_t cap = d->cap ? 2 * d->cap : 4096;
+        double *nx = realloc(d->x, cap * sizeof *nx);
+        if (nx)
+            d->x = nx;
+        double *nt = nx ? realloc(d->t, cap * sizeof *nt) : NULL;
+        if (!nt)
+            return DS_ERR_NOMEM;
+        d->t = nt;
+        d->cap = cap;
+    }
+    d->x[d->n] = x;
+    d->t[d->n++] = t;
+    return DS_OK;
+}
+
+static int parse_field(const char *s, double *v)
+{
+    char *end;
+    errno = 0;
+    *v = strtod(s, &end);
+    return (end == s || *end != '\0' || !isfinite(*v)) ? -1 : 0;
+}
+
+/* Read the data rows below the header. */
+static int read_rows(FILE *fp, const char *path, long line_no, int col, int tcol,
+                     column_data *d, ds_error *err)
+{
+    char *line = NULL, *field[MAX_COLUMNS];
+    size_t cap = 0;
+    int st = DS_OK;
+    while (st == DS_OK && getline(&line, &cap, fp) >= 0) {
+        line_no++;
+        if (line[strspn(line, " \t\r\n")] == '\0')
+            continue;
+        int nf = split(line, field, MAX_COLUMNS);
+        double x = 0.0, t = 0.0;
+        if (col >= nf || tcol >= nf || parse_field(field[col], &x) ||
+            (tcol >= 0 && parse_field(field[tcol], &t)))
+            st = ds_error_set(err, DS_ERR_INPUT, "%s:%ld: missing or non-numeric value", path,
+                              line_no);
+        else if (push(d, x, t))
+            st = ds_error_set(err, DS_ERR_NOMEM, "%s: out of memory at line %ld", path, line_no);
+    }
+    free(line);
+    return st;
+}
+
+/* fs from a uniformly sampled time column. */
+static int rate_from_time(const column_data *d, const char *path, double *fs, ds_error *err)
+{
+    double span = d->t[d->n - 1] - d->t[0], dt = span / (double)(d->n - 1);
+    if (!(dt > 0.0))
+        return ds_error_set(err, DS_ERR_INPUT, "%s: the time column does not increase; give --fs",
+                            path);
+    for (size_t k = 1; k < d->n; k++)
+        if (fabs(d->t[k] - d->t[k - 1] - dt) > 0.01 * dt)
+            return ds_error_set(err, DS_ERR_INPUT,
+                                "%s: time column not uniformly sampled near row %zu; give --fs",
+                                path, k + 1);
+    *fs = 1.0 / dt;
+    return DS_OK;
+}
+
+static int read_header(FILE *fp, char **line, size_t *cap, long *line_no)
+{
+    while (getline(line, cap, fp) >= 0) {
+        ++*line_no;
+        if ((*line)[0] != '#' && (*line)[strspn(*line, " \t\r\n")] != '\0')
+            return 0;
+    }
+    return -1;
+}
+
+int ds_recording_read_csv(ds_recording *rec, const char *path, const ds_recording_options *opt,
+                          ds_error *err)
+{
+    memset(rec, 0, sizeof *rec);
+    FILE *fp = fopen(path, "r");
+    if (!fp)
+        return ds_error_set(err, DS_ERR_IO, "cannot read %s: %s", path, strerror(errno));
+    char *line = NULL, *names[MAX_COLUMNS];
+    size_t cap = 0;
+    long line_no = 0;
+    column_data d = {0};
+    int col = -1, tcol = -1, st;
+    if (read_header(fp, &line, &cap, &line_no))
+        st = ds_error_set(err, DS_ERR_INPUT, "%s: empty file, expected a header row", path);
+    else
+        st = pick_columns(names, split(line, names, MAX_COLUMNS), opt ? opt->var : NULL, &col,
+                          &tcol, path, err);
+    if (!st) {
+        snprintf(rec->name, sizeof rec->name, "%s", names[col]);
+        st = read_rows(fp, path, line_no, col, tcol, &d, err);
+    }
+    free(line);
+    fclose(fp);
+    if (!st && d.n < 2)
+        st = ds_error_set(err, DS_ERR_INPUT, "%s: %zu data rows; need at least 2", path, d.n);
+    rec->fs = opt && opt->fs > 0 ? opt->fs : 0.0;
+    if (!st && rec->fs == 0.0) {
+        if (tcol < 0)
+            st = ds_error_set(err, DS_ERR_INPUT,
+                              "%s: no t or time column, so the sample rate is unknown; give --fs",
+                              path);
+        else
+            st = rate_from_time(&d, path, &rec->fs, err);
+    }
+    free(d.t);
+    if (st) {
+        free(d.x);
+        memset(rec, 0, sizeof *rec);
+        return st;
+    }
+    rec->x = d.x;
+    rec->n = d.n;
+    snprintf(rec->source, sizeof rec->source, "%s", path);
+    return DS_OK;
+}

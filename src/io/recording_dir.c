@@ -1,0 +1,96 @@
+/* recording_dir.c — the signal of a `dentsim run` output directory:
+ * DIR/signal.csv and DIR/summary.json (dentsim/recording.h). */
+#include "dentsim/recording.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cjson/cJSON.h>
+
+/* Whole file as a NUL-terminated string (caller frees), NULL on failure. */
+static char *slurp(const char *path)
+{
+    FILE *fp = fopen(path, "rb");
+    if (!fp)
+        return NULL;
+    char *buf = NULL;
+    if (fseek(fp, 0, SEEK_END) == 0) {
+        long len = ftell(fp);
+        if (len >= 0 && fseek(fp, 0, SEEK_SET) == 0 && (buf = malloc((size_t)len + 1))) {
+            size_t got = fread(buf, 1, (size_t)len, fp);
+            buf[got] = '\0';
+        }
+    }
+    fclose(fp);
+    return buf;
+}
+
+static double number_at(const cJSON *o, const char *a, const char *b)
+{
+    const cJSON *v = cJSON_GetObjectItemCaseSensitive(o, a);
+    if (b)
+        v = cJSON_GetObjectItemCaseSensitive(v, b);
+    return cJSON_IsNumber(v) ? v->valuedouble : 0.0;
+}
+
+/* Fill rec's speed and frequencies from summary.json; copy the configured
+ * output channel to channel (size n). */
+static int read_summary(ds_recording *rec, const char *path, char *channel, size_t n,
+                        double *fs, ds_error *err)
+{
+    char *text = slurp(path);
+    if (!text)
+        return ds_error_set(err, DS_ERR_IO, "cannot read %s: %s", path, strerror(errno));
+    cJSON *j = cJSON_Parse(text);
+    free(text);
+    if (!j)
+        return ds_error_set(err, DS_ERR_INPUT, "%s: not valid JSON", path);
+    *fs = number_at(j, "sample_rate", NULL);
+    const cJSON *cfg = cJSON_GetObjectItemCaseSensitive(j, "config");
+    const cJSON *op = cJSON_GetObjectItemCaseSensitive(cfg, "operation");
+    rec->shaft_speed = number_at(op, "speed", NULL);
+    const cJSON *out = cJSON_GetObjectItemCaseSensitive(cfg, "output");
+    const cJSON *chan = cJSON_GetObjectItemCaseSensitive(out, "channel");
+    snprintf(channel, n, "%s", cJSON_IsString(chan) ? chan->valuestring : "ax");
+    const cJSON *f = cJSON_GetObjectItemCaseSensitive(j, "frequencies");
+    rec->freqs.shaft_hz = number_at(f, "shaft_hz", NULL);
+    rec->freqs.ftf_hz = number_at(f, "ftf_hz", NULL);
+    rec->freqs.bpfo_hz = number_at(f, "bpfo_hz", NULL);
+    rec->freqs.bpfi_hz = number_at(f, "bpfi_hz", NULL);
+    rec->freqs.bsf_hz = number_at(f, "bsf_hz", NULL);
+    rec->have_frequencies = rec->freqs.shaft_hz > 0 && rec->freqs.bpfo_hz > 0;
+    cJSON_Delete(j);
+    return DS_OK;
+}
+
+int ds_recording_read_dir(ds_recording *rec, const char *dir, const ds_recording_options *opt,
+                          ds_error *err)
+{
+    memset(rec, 0, sizeof *rec);
+    char path[1100], channel[64];
+    ds_recording meta = {0};
+    double fs = 0.0;
+    snprintf(path, sizeof path, "%s/summary.json", dir);
+    int st = read_summary(&meta, path, channel, sizeof channel, &fs, err);
+    if (st)
+        return st;
+    ds_recording_options o = {channel, NULL, fs};
+    if (opt && opt->var)
+        o.var = opt->var;
+    else if (opt && opt->channel)
+        o.var = opt->channel;
+    if (opt && opt->fs > 0)
+        o.fs = opt->fs;
+    snprintf(path, sizeof path, "%s/signal.csv", dir);
+    st = ds_recording_read_csv(rec, path, &o, err);
+    if (st)
+        return st;
+    rec->shaft_speed = meta.shaft_speed;
+    rec->have_frequencies = meta.have_frequencies;
+    rec->freqs = meta.freqs;
+    snprintf(rec->units, sizeof rec->units, "m/s^2");
+    snprintf(rec->source, sizeof rec->source, "%s", dir);
+    return DS_OK;
+}

@@ -1,0 +1,118 @@
+/* model.c — model instances and their static equilibrium. */
+#include <gsl/gsl_blas.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_multiroots.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "dentsim/loaddist.h"
+#include "dentsim/model.h"
+
+static const ds_model_type *model_type_of(ds_model_kind k)
+{
+    return k == DS_MODEL_5DOF ? &ds_model_5dof : &ds_model_2dof;
+}
+
+ds_model *ds_model_alloc(const ds_config *cfg, ds_error *err)
+{
+    ds_gsl_quiet();
+    ds_model *m = calloc(1, sizeof *m);
+    if (!m) {
+        ds_error_set(err, DS_ERR_NOMEM, "out of memory for the model");
+        return NULL;
+    }
+    m->type = model_type_of(cfg->model.type);
+    m->p = cfg->model;
+    if (ds_system_init(&m->sys, cfg, err) != DS_OK) {
+        free(m);
+        return NULL;
+    }
+    return m;
+}
+
+void ds_model_free(ds_model *m)
+{
+    if (!m)
+        return;
+    ds_system_free(&m->sys);
+    free(m);
+}
+
+typedef struct eq_ctx {
+    const ds_model *m;
+    double t;
+} eq_ctx;
+
+/* Residual: the accelerations at rest, scaled to forces per unit mass. */
+static int eq_residual(const gsl_vector *x, void *params, gsl_vector *f)
+{
+    const eq_ctx *c = params;
+    int n = c->m->type->dofs;
+    double q[DS_MAX_DOFS] = {0}, v[DS_MAX_DOFS] = {0}, a[DS_MAX_DOFS];
+    for (int i = 0; i < n; i++)
+        q[i] = gsl_vector_get(x, (size_t)i);
+    c->m->type->accel(c->m, c->t, q, v, a, NULL);
+    for (int i = 0; i < n; i++)
+        gsl_vector_set(f, (size_t)i, a[i]);
+    return GSL_SUCCESS;
+}
+
+int ds_model_equilibrium(const ds_model *m, double t, double *q, ds_error *err)
+{
+    ds_gsl_quiet();
+    /* MODEL.md §8: the equilibrium of the defect-free bearing.  A shallow
+     * copy without defects shares the immutable tables safely. */
+    ds_model healthy = *m;
+    healthy.sys.n_defects = 0;
+    ds_loaddist ld;
+    int st = ds_loaddist_solve(&ld, m->sys.geo.balls, m->sys.phi0 + m->sys.geo.cage_speed * t,
+                               m->sys.stiffness, m->sys.radial_load,
+                               2.0 * m->sys.half_clearance, err);
+    if (st)
+        return st;
+    int n = m->type->dofs;
+    m->type->static_guess(m, ld.x, ld.y, q);
+    eq_ctx ctx = {&healthy, t};
+    gsl_multiroot_function fn = {eq_residual, (size_t)n, &ctx};
+    gsl_vector *x = gsl_vector_alloc((size_t)n);
+    gsl_multiroot_fsolver *s = gsl_multiroot_fsolver_alloc(gsl_multiroot_fsolver_hybrids, (size_t)n);
+    if (!x || !s) {
+        gsl_vector_free(x);
+        gsl_multiroot_fsolver_free(s);
+        return ds_error_set(err, DS_ERR_NOMEM, "out of memory for the equilibrium solver");
+    }
+    /* Reference acceleration: the load on the free model (all springs and
+     * contacts relaxed, q = 0), F_r/m for the loaded coordinate. */
+    gsl_vector_set_zero(x);
+    gsl_vector *f0 = gsl_vector_alloc((size_t)n);
+    double a_ref = 1.0;
+    if (f0) {
+        eq_residual(x, &ctx, f0);
+        a_ref = gsl_blas_dnrm2(f0);
+        gsl_vector_free(f0);
+    }
+    for (int i = 0; i < n; i++)
+        gsl_vector_set(x, (size_t)i, q[i]);
+    gsl_multiroot_fsolver_set(s, &fn, x);
+    int status = gsl_multiroot_test_residual(s->f, 1e-10 * a_ref);
+    int iter = 0;
+    double scale = fabs(ld.x) + fabs(ld.y) + 1e-9;
+    while (status == GSL_CONTINUE && iter++ < 200) {
+        int it = gsl_multiroot_fsolver_iterate(s);
+        status = gsl_multiroot_test_residual(s->f, 1e-10 * a_ref);
+        if (status == GSL_CONTINUE)
+            status = gsl_multiroot_test_delta(s->dx, s->x, 1e-16 * scale, 1e-14);
+        if (it && status == GSL_CONTINUE)
+            break;
+    }
+    for (int i = 0; i < n; i++)
+        q[i] = gsl_vector_get(s->x, (size_t)i);
+    gsl_vector_free(x);
+    gsl_multiroot_fsolver_free(s);
+    if (status != GSL_SUCCESS)
+        return ds_error_set(err, DS_ERR_NUMERIC,
+                            "the static equilibrium of the %s model did not converge (%d iterations)",
+                            m->type->name, iter);
+    return DS_OK;
+}

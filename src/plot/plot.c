@@ -1,0 +1,659 @@
+/* plot.c — a generic figure (dentsim/plot.h) drawn with PLplot to PNG and SVG.
+ *
+ * Steps of ds_plot_write():
+ *   1. validate the figure and resolve automatic limits (no PLplot, no lock);
+ *   2. prepare every series for drawing: drop non-finite points, keep the
+ *      points inside the x limits (plus one neighbour each side, so lines
+ *      run to the edge), decimate to min/max per pixel column, take log10
+ *      for a log axis (no PLplot, no lock);
+ *   3. for each of "pngcairo" and "svgcairo": open a temporary file, and,
+ *      under the plot lock, create a fresh PLplot stream that writes to it,
+ *      draw, end the stream; then rename the file into place.
+ *
+ * The plot lock.  PLplot keeps process-wide state: the stream table and the
+ * current stream (every pl* call acts on "the current stream"), the abort
+ * handler, and the locale it switches while drawing.  Two threads drawing at
+ * once would draw into each other's streams.  So all PLplot calls of the
+ * library happen in render_file() while holding plot_lock; it and the abort
+ * message it protects are the only mutable globals of the plotting code,
+ * and the only lock.  Nothing else is done under it.
+ *
+ * PLplot failure modes and how they are kept out:
+ *   - plexit() calls exit(): it is reached when a device cannot open its
+ *     file or when the device is unknown (plinit then even prompts on
+ *     stdin).  So the file is opened here (plsfile) and the device is looked
+ *     up in plgDevs() first; a missing driver is DS_ERR_IO.
+ *   - plabort() prints to stderr and continues: a handler (plsabort)
+ *     captures the message instead, and the call returns DS_ERR_IO with it.
+ *     Limits are validated beforehand so that it should not happen.
+ */
+#include "dentsim/plot.h"
+
+#include <errno.h>
+#include <math.h>
+#include <plplot/plplot.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "dentsim/outfile.h"
+
+static pthread_mutex_t plot_lock = PTHREAD_MUTEX_INITIALIZER;
+static char plot_abort_msg[256]; /* guarded by plot_lock */
+
+/* ---- palette: cmap0 index 0 is the background, 1..11 the ds_plot_colour
+ * values, then the grid and the shaded band. */
+enum { COL_GRID = DS_PLOT_NCOLOURS, COL_SPAN, NCOL0 };
+static const unsigned char palette[NCOL0][3] = {
+    {255, 255, 255},                                   /* background */
+    {31, 119, 180}, {255, 127, 14}, {44, 160, 44}, {214, 39, 40},
+    {148, 103, 189}, {140, 86, 75}, {227, 119, 194}, {127, 127, 127},
+    {188, 189, 34}, {23, 190, 207}, {0, 0, 0},
+    {215, 215, 215},                                   /* grid */
+    {222, 235, 247},                                   /* shaded band */
+};
+
+/* ---- layout, in character heights (PLplot scales text with the page:
+ * about 20 px at 1200×800) */
+#define LAY_LEFT 7.0        /* y tick labels and y label */
+#define LAY_RIGHT 1.6
+#define LAY_TITLE 2.6       /* band for the figure title */
+#define LAY_TOP 0.8         /* above each box */
+#define LAY_PTITLE 1.5      /* panel title line */
+#define LAY_ROW 1.35        /* one row of marker labels */
+#define LAY_BOTTOM 4.4      /* x tick labels and x label */
+#define LAY_CHAR_W 0.66     /* estimated width of one character */
+#define MAX_ROWS 3          /* rows of marker labels */
+#define MAX_LABEL 512       /* bytes of one escaped label */
+
+typedef struct prep_series {
+    double *x, *y;          /* drawable points, plot coordinates (log10 y on a log axis) */
+    size_t n;
+} prep_series;
+
+typedef struct prep_panel {
+    const ds_plot_panel *p;
+    double x0, x1, y0, y1;  /* window, plot coordinates */
+    prep_series *series;    /* p->nseries entries */
+    int *row;               /* marker label row per marker, -1: not drawn */
+    int nrows;              /* rows of marker labels in use */
+} prep_panel;
+
+typedef struct prep_figure {
+    const ds_plot_figure *fig;
+    prep_panel panel[DS_PLOT_MAX_PANELS];
+    int width, height;      /* px */
+} prep_figure;
+
+/* ---- step 1: limits */
+
+static int finite_range(const double *v, size_t n, double *lo, double *hi)
+{
+    int any = 0;
+    for (size_t i = 0; i < n; i++) {
+        if (!isfinite(v[i]))
+            continue;
+        if (!any || v[i] < *lo) *lo = v[i];
+        if (!any || v[i] > *hi) *hi = v[i];
+        any = 1;
+    }
+    return any;
+}
+
+/* y range of the finite points of all series with x in [x0, x1]; on a log
+ * axis only y > 0 counts. */
+static int y_range(const ds_plot_panel *p, double x0, double x1, double *lo, double *hi)
+{
+    int any = 0;
+    for (size_t k = 0; k < p->nseries; k++) {
+        const ds_plot_series *s = &p->series[k];
+        for (size_t i = 0; i < s->n; i++) {
+            double x = s->x[i], y = s->y[i];
+            if (!isfinite(x) || !isfinite(y) || x < x0 || x > x1 || (p->log_y && y <= 0))
+                continue;
+            if (!any || y < *lo) *lo = y;
+            if (!any || y > *hi) *hi = y;
+            any = 1;
+        }
+    }
+    return any;
+}
+
+static void widen_if_flat(double *lo, double *hi)
+{
+    if (*hi > *lo)
+        return;
+    double d = fabs(*lo) > 0 ? 0.05 * fabs(*lo) : 0.5;
+    *lo -= d;
+    *hi += d;
+}
+
+static int resolve_limits(prep_panel *pp, size_t k, ds_error *err)
+{
+    const ds_plot_panel *p = pp->p;
+    double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+    int any = 0;
+    for (size_t i = 0; i < p->nseries; i++) {
+        double lo = 0, hi = 0;
+        if (!finite_range(p->series[i].x, p->series[i].n, &lo, &hi))
+            continue;
+        if (!any || lo < x0) x0 = lo;
+        if (!any || hi > x1) x1 = hi;
+        any = 1;
+    }
+    if (!isnan(p->xmin)) x0 = p->xmin;
+    if (!isnan(p->xmax)) x1 = p->xmax;
+    if ((isnan(p->xmin) || isnan(p->xmax)) && !any)
+        return ds_error_set(err, DS_ERR_INPUT, "plot panel %zu has no finite x data and no x limits", k + 1);
+    if (isnan(p->xmin) && isnan(p->xmax))
+        widen_if_flat(&x0, &x1);
+    if (!(x0 < x1) || !isfinite(x0) || !isfinite(x1))
+        return ds_error_set(err, DS_ERR_INPUT, "plot panel %zu: x limits [%g, %g] must be finite with min < max", k + 1, x0, x1);
+
+    int anyy = y_range(p, x0, x1, &y0, &y1);
+    if ((isnan(p->ymin) || isnan(p->ymax)) && !anyy)
+        return ds_error_set(err, DS_ERR_INPUT, "plot panel %zu has no %sdata inside x in [%g, %g] and no y limits",
+                            k + 1, p->log_y ? "positive " : "finite ", x0, x1);
+    if (p->log_y) {
+        if (anyy && y0 < y1 * 1e-6) y0 = y1 * 1e-6;
+        if (anyy) { y0 = log10(y0); y1 = log10(y1); }
+        if (!isnan(p->ymin)) y0 = p->ymin > 0 ? log10(p->ymin) : NAN;
+        if (!isnan(p->ymax)) y1 = p->ymax > 0 ? log10(p->ymax) : NAN;
+    } else {
+        if (!isnan(p->ymin)) y0 = p->ymin;
+        if (!isnan(p->ymax)) y1 = p->ymax;
+    }
+    if (isnan(p->ymin) || isnan(p->ymax)) {
+        widen_if_flat(&y0, &y1);
+        double m = 0.05 * (y1 - y0);
+        if (isnan(p->ymin)) y0 -= m;
+        if (isnan(p->ymax)) y1 += m;
+    }
+    if (!(y0 < y1) || !isfinite(y0) || !isfinite(y1))
+        return ds_error_set(err, DS_ERR_INPUT, "plot panel %zu: y limits [%g, %g] must be finite with min < max%s",
+                            k + 1, p->ymin, p->ymax, p->log_y ? " and > 0 on a log axis" : "");
+    pp->x0 = x0; pp->x1 = x1; pp->y0 = y0; pp->y1 = y1;
+    return DS_OK;
+}
+
+/* ---- step 2: drawable points */
+
+static int non_decreasing(const double *x, size_t n)
+{
+    double last = -INFINITY;
+    for (size_t i = 0; i < n; i++) {
+        if (isnan(x[i]))
+            continue;
+        if (x[i] < last)
+            return 0;
+        last = x[i];
+    }
+    return 1;
+}
+
+static void push(prep_series *o, double x, double y, int log_y, double ylog_floor)
+{
+    if (!isfinite(x) || !isfinite(y))
+        return;
+    if (log_y)
+        y = y > 0 ? fmax(log10(y), ylog_floor) : ylog_floor;
+    o->x[o->n] = x;
+    o->y[o->n] = y;
+    o->n++;
+}
+
+/* Points i0..i1-1 of s (sorted x, all inside the window) into o, reduced to
+ * the first minimum and maximum of each of ncols pixel columns, emitted in
+ * index order so the line keeps its shape. */
+static void decimate(const ds_plot_series *s, size_t i0, size_t i1, double x0, double x1,
+                     size_t ncols, prep_series *o, int log_y, double fl)
+{
+    size_t i = i0;
+    while (i < i1) {
+        double c = floor((s->x[i] - x0) / (x1 - x0) * (double)ncols);
+        size_t imin = i, imax = i, j = i;
+        for (; j < i1 && floor((s->x[j] - x0) / (x1 - x0) * (double)ncols) == c; j++) {
+            if (!isfinite(s->y[j])) continue;
+            if (!isfinite(s->y[imin]) || s->y[j] < s->y[imin]) imin = j;
+            if (!isfinite(s->y[imax]) || s->y[j] > s->y[imax]) imax = j;
+        }
+        size_t a = imin < imax ? imin : imax, b = imin < imax ? imax : imin;
+        push(o, s->x[a], s->y[a], log_y, fl);
+        if (b != a)
+            push(o, s->x[b], s->y[b], log_y, fl);
+        i = j;
+    }
+}
+
+static int prepare_series(const ds_plot_series *s, const prep_panel *pp, size_t ncols,
+                          prep_series *o, ds_error *err)
+{
+    int log_y = pp->p->log_y;
+    size_t i0 = 0, i1 = s->n;
+    int sorted = non_decreasing(s->x, s->n);
+    if (sorted) { /* the window's points and one neighbour each side */
+        while (i0 < s->n && !(s->x[i0] >= pp->x0)) i0++;
+        while (i1 > i0 && !(s->x[i1 - 1] <= pp->x1)) i1--;
+    }
+    int dec = sorted && i1 - i0 > 4 * ncols;
+    size_t cap = (dec ? 2 * ncols + 4 : i1 - i0) + 2;
+    o->x = malloc(cap * sizeof *o->x);
+    o->y = malloc(cap * sizeof *o->y);
+    o->n = 0;
+    if (!o->x || !o->y)
+        return ds_error_set(err, DS_ERR_NOMEM, "out of memory preparing a plot series of %zu points", s->n);
+    double fl = pp->y0 - 1.0; /* log axis: y <= 0 drawn just below the axis */
+    if (sorted && i0 > 0)
+        push(o, s->x[i0 - 1], s->y[i0 - 1], log_y, fl);
+    if (dec)
+        decimate(s, i0, i1, pp->x0, pp->x1, ncols, o, log_y, fl);
+    else
+        for (size_t i = i0; i < i1; i++)
+            push(o, s->x[i], s->y[i], log_y, fl);
+    if (sorted && i1 < s->n)
+        push(o, s->x[i1], s->y[i1], log_y, fl);
+    return DS_OK;
+}
+
+/* Number of characters (UTF-8 code points) of a label. */
+static size_t label_chars(const char *t)
+{
+    size_t n = 0;
+    for (; t && *t; t++)
+        n += ((unsigned char)*t & 0xC0) != 0x80;
+    return n;
+}
+
+/* Rows for marker labels: markers in x order, each in the lowest row where
+ * it does not overlap the previous label of that row (estimated width). */
+static int assign_rows(prep_panel *pp, double box_chars)
+{
+    const ds_plot_panel *p = pp->p;
+    double right[MAX_ROWS];
+    pp->nrows = 0;
+    for (int r = 0; r < MAX_ROWS; r++) right[r] = -INFINITY;
+    size_t *order = malloc((p->nmarkers + 1) * sizeof *order);
+    if (!order)
+        return DS_ERR_NOMEM;
+    for (size_t i = 0; i < p->nmarkers; i++) order[i] = i;
+    /* insertion sort by x: marker lists are short */
+    for (size_t i = 1; i < p->nmarkers; i++)
+        for (size_t j = i; j > 0 && p->markers[order[j - 1]].x > p->markers[order[j]].x; j--) {
+            size_t t = order[j]; order[j] = order[j - 1]; order[j - 1] = t;
+        }
+    for (size_t k = 0; k < p->nmarkers; k++) {
+        size_t i = order[k];
+        double x = p->markers[i].x;
+        pp->row[i] = -1;
+        if (!isfinite(x) || x < pp->x0 || x > pp->x1)
+            continue;
+        double c = (x - pp->x0) / (pp->x1 - pp->x0) * box_chars;
+        double hw = 0.5 * LAY_CHAR_W * (double)label_chars(p->markers[i].label) + 0.4;
+        int r = 0;
+        while (r < MAX_ROWS - 1 && c - hw < right[r]) r++;
+        right[r] = c + hw;
+        pp->row[i] = r;
+        if (r + 1 > pp->nrows && label_chars(p->markers[i].label) > 0) pp->nrows = r + 1;
+    }
+    free(order);
+    return DS_OK;
+}
+
+static void prep_free(prep_figure *pf)
+{
+    for (size_t k = 0; k < DS_PLOT_MAX_PANELS; k++) {
+        prep_panel *pp = &pf->panel[k];
+        if (pp->series)
+            for (size_t i = 0; i < pp->p->nseries; i++) {
+                free(pp->series[i].x);
+                free(pp->series[i].y);
+            }
+        free(pp->series);
+        free(pp->row);
+        pp->series = NULL;
+        pp->row = NULL;
+    }
+}
+
+static int validate(const ds_plot_figure *fig, const char *stem, int w, int h, ds_error *err)
+{
+    if (!fig || !stem || !*stem)
+        return ds_error_set(err, DS_ERR_INPUT, "ds_plot_write: figure and path stem must be given");
+    if (w < DS_PLOT_MIN_SIZE || w > DS_PLOT_MAX_SIZE || h < DS_PLOT_MIN_SIZE || h > DS_PLOT_MAX_SIZE)
+        return ds_error_set(err, DS_ERR_INPUT, "plot %s: size %d×%d px is outside %d..%d px", stem, w, h,
+                            DS_PLOT_MIN_SIZE, DS_PLOT_MAX_SIZE);
+    if (fig->npanels < 1 || fig->npanels > DS_PLOT_MAX_PANELS || !fig->panels)
+        return ds_error_set(err, DS_ERR_INPUT, "plot %s: %zu panels given, 1..%d accepted", stem, fig->npanels,
+                            DS_PLOT_MAX_PANELS);
+    for (size_t k = 0; k < fig->npanels; k++) {
+        const ds_plot_panel *p = &fig->panels[k];
+        if (p->nseries && !p->series)
+            return ds_error_set(err, DS_ERR_INPUT, "plot %s panel %zu: series array is NULL", stem, k + 1);
+        if (p->nmarkers && !p->markers)
+            return ds_error_set(err, DS_ERR_INPUT, "plot %s panel %zu: marker array is NULL", stem, k + 1);
+        for (size_t i = 0; i < p->nseries; i++)
+            if (p->series[i].n && (!p->series[i].x || !p->series[i].y))
+                return ds_error_set(err, DS_ERR_INPUT, "plot %s panel %zu series %zu: x or y is NULL", stem, k + 1, i + 1);
+    }
+    return DS_OK;
+}
+
+/* Character height in px.  PLplot's default character height is
+ * 4 mm × (page width + page height in mm) / 400 mm (plP_subpInit), and the
+ * cairo drivers map 72 px to the inch, which makes it (w + h) / 100 px:
+ * 20 px at 1200×800 (checked with plgchr). */
+static double char_px(int w, int h)
+{
+    return (double)(w + h) / 100.0;
+}
+
+static int prepare(const ds_plot_figure *fig, int w, int h, prep_figure *pf, ds_error *err)
+{
+    memset(pf, 0, sizeof *pf);
+    pf->fig = fig;
+    pf->width = w;
+    pf->height = h;
+    double ch = char_px(w, h);
+    double box_chars = (double)w / ch - LAY_LEFT - LAY_RIGHT;
+    size_t ncols = (size_t)w;
+    for (size_t k = 0; k < fig->npanels; k++) {
+        prep_panel *pp = &pf->panel[k];
+        pp->p = &fig->panels[k];
+        pp->series = calloc(pp->p->nseries + 1, sizeof *pp->series);
+        pp->row = calloc(pp->p->nmarkers + 1, sizeof *pp->row);
+        if (!pp->series || !pp->row)
+            return ds_error_set(err, DS_ERR_NOMEM, "out of memory preparing plot panel %zu", k + 1);
+        int st = resolve_limits(pp, k, err);
+        for (size_t i = 0; !st && i < pp->p->nseries; i++)
+            st = prepare_series(&pp->p->series[i], pp, ncols, &pp->series[i], err);
+        if (!st && assign_rows(pp, box_chars))
+            st = ds_error_set(err, DS_ERR_NOMEM, "out of memory placing marker labels");
+        if (st)
+            return st;
+    }
+    return DS_OK;
+}
+
+/* ---- step 3: drawing (called with plot_lock held, stream initialised) */
+
+/* Copy t into buf with PLplot's escape character doubled. */
+static const char *esc(const char *t, char *buf, size_t n)
+{
+    size_t j = 0;
+    for (; t && *t && j + 2 < n; t++) {
+        if (*t == '#')
+            buf[j++] = '#';
+        buf[j++] = *t;
+    }
+    buf[j] = '\0';
+    return buf;
+}
+
+static PLINT colour_index(ds_plot_colour c, size_t auto_pos, ds_plot_colour auto_default)
+{
+    if (c <= DS_PLOT_AUTO || c >= DS_PLOT_NCOLOURS)
+        c = auto_default != DS_PLOT_AUTO ? auto_default
+                                         : (ds_plot_colour)(1 + auto_pos % (DS_PLOT_OLIVE));
+    return (PLINT)c;
+}
+
+static void draw_legend(const prep_panel *pp)
+{
+    const ds_plot_panel *p = pp->p;
+    PLINT opt[16], tcol[16], lcol[16], lsty[16];
+    PLFLT lw[16];
+    const char *text[16];
+    char buf[16][MAX_LABEL];
+    PLINT n = 0;
+    for (size_t i = 0; i < p->nseries && n < 16; i++) {
+        const ds_plot_series *s = &p->series[i];
+        if (!s->label || !*s->label)
+            continue;
+        opt[n] = PL_LEGEND_LINE;
+        tcol[n] = (PLINT)DS_PLOT_BLACK;
+        lcol[n] = colour_index(s->colour, i, DS_PLOT_AUTO);
+        lsty[n] = s->dashed ? 2 : 1;
+        lw[n] = 2.0;
+        text[n] = esc(s->label, buf[n], MAX_LABEL);
+        n++;
+    }
+    if (n == 0)
+        return;
+    PLFLT lw_out, lh_out;
+    plschr(0.0, 0.9);
+    pllegend(&lw_out, &lh_out, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
+             PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_INSIDE, 0.01, 0.02, 0.06,
+             0, (PLINT)DS_PLOT_GREY, 1, 0, 0, n, opt, 0.8, 1.0, 1.8, 0.0, tcol, text,
+             NULL, NULL, NULL, NULL, lcol, lsty, lw, NULL, NULL, NULL, NULL);
+    plschr(0.0, 1.0);
+}
+
+static void draw_markers(const prep_panel *pp)
+{
+    const ds_plot_panel *p = pp->p;
+    char buf[MAX_LABEL];
+    for (size_t i = 0; i < p->nmarkers; i++) {
+        if (pp->row[i] < 0)
+            continue;
+        const ds_plot_marker *m = &p->markers[i];
+        PLFLT x[2] = {m->x, m->x}, y[2] = {pp->y0, pp->y1};
+        plcol0(colour_index(m->colour, 0, DS_PLOT_RED));
+        pllsty(2);
+        plwidth(1.5);
+        plline(2, x, y);
+        pllsty(1);
+        if (m->label && *m->label) {
+            double pos = (m->x - pp->x0) / (pp->x1 - pp->x0);
+            double disp = LAY_TOP * 0.5 + LAY_ROW * (double)pp->row[i] + 0.15;
+            plmtex("t", disp, pos, 0.5, esc(m->label, buf, sizeof buf));
+        }
+    }
+}
+
+static void draw_panel(const prep_panel *pp, double vx0, double vx1, double vy0, double vy1)
+{
+    const ds_plot_panel *p = pp->p;
+    char buf[MAX_LABEL];
+    const char *yopt = p->log_y ? "bcnstvl" : "bcnstv";
+    plvpor(vx0, vx1, vy0, vy1);
+    plwind(pp->x0, pp->x1, pp->y0, pp->y1);
+    if (p->span_x0 < p->span_x1) {
+        PLFLT x[4] = {p->span_x0, p->span_x1, p->span_x1, p->span_x0};
+        PLFLT y[4] = {pp->y0, pp->y0, pp->y1, pp->y1};
+        plcol0(COL_SPAN);
+        plfill(4, x, y);
+    }
+    plcol0(COL_GRID);
+    plwidth(1.0);
+    plbox("g", 0, 0, p->log_y ? "gl" : "g", 0, 0);
+    for (size_t i = 0; i < p->nseries; i++) {
+        const prep_series *s = &pp->series[i];
+        if (s->n < 2)
+            continue;
+        plcol0(colour_index(p->series[i].colour, i, DS_PLOT_AUTO));
+        pllsty(p->series[i].dashed ? 2 : 1);
+        plwidth(p->series[i].dashed ? 2.0 : 1.5);
+        plline((PLINT)s->n, s->x, s->y);
+        pllsty(1);
+    }
+    draw_markers(pp);
+    plcol0(DS_PLOT_BLACK);
+    plwidth(1.2);
+    plbox("bcnst", 0, 0, yopt, 0, 0);
+    if (p->xlabel) plmtex("b", 3.0, 0.5, 0.5, esc(p->xlabel, buf, sizeof buf));
+    if (p->ylabel) plmtex("l", 5.4, 0.5, 0.5, esc(p->ylabel, buf, sizeof buf));
+    if (p->title && *p->title)
+        plmtex("t", LAY_TOP * 0.5 + LAY_ROW * (double)pp->nrows + 0.3, 0.0, 0.0, esc(p->title, buf, sizeof buf));
+    draw_legend(pp);
+}
+
+static double panel_pad_top(const prep_panel *pp)
+{
+    return LAY_TOP + LAY_ROW * (double)pp->nrows + (pp->p->title && *pp->p->title ? LAY_PTITLE : 0.0);
+}
+
+static void draw_figure(const prep_figure *pf)
+{
+    const ds_plot_figure *fig = pf->fig;
+    double ch = char_px(pf->width, pf->height);
+    double W = (double)pf->width / ch, H = (double)pf->height / ch; /* page in char heights */
+    double top = fig->title && *fig->title ? LAY_TITLE : 0.6;
+    double pads = top;
+    for (size_t k = 0; k < fig->npanels; k++)
+        pads += panel_pad_top(&pf->panel[k]) + LAY_BOTTOM;
+    double box_h = (H - pads) / (double)fig->npanels;
+    if (box_h < 2.0) box_h = 2.0;
+    pladv(0);
+    double y = H - top; /* running top edge, char heights from the bottom */
+    for (size_t k = 0; k < fig->npanels; k++) {
+        const prep_panel *pp = &pf->panel[k];
+        double ytop = y - panel_pad_top(pp);
+        double ybot = ytop - box_h;
+        draw_panel(pp, LAY_LEFT / W, 1.0 - LAY_RIGHT / W, fmax(ybot / H, 0.0), fmin(ytop / H, 1.0));
+        if (k == 0 && fig->title && *fig->title) {
+            char buf[MAX_LABEL];
+            plschr(0.0, 1.2);
+            double disp = (H - ytop - 1.0) / 1.2 - 0.1; /* title's baseline near the page top */
+            plcol0(DS_PLOT_BLACK);
+            plmtex("t", disp - 0.2, 0.5, 0.5, esc(fig->title, buf, sizeof buf));
+            plschr(0.0, 1.0);
+        }
+        y = ybot - LAY_BOTTOM;
+    }
+}
+
+static void abort_handler(PLCHAR_VECTOR msg)
+{
+    snprintf(plot_abort_msg, sizeof plot_abort_msg, "%s", msg ? msg : "");
+}
+
+static int device_available(const char *dev)
+{
+    const char *menu_arr[128], *name_arr[128];
+    const char **menu = menu_arr, **name = name_arr;
+    int n = 128;
+    plgDevs(&menu, &name, &n);
+    for (int i = 0; i < n && i < 128; i++)
+        if (name[i] && strcmp(name[i], dev) == 0)
+            return 1;
+    return 0;
+}
+
+/* With plot_lock held: a fresh stream drawing pf into fp (which PLplot
+ * closes at plend1).  Returns 0, or -1 if the device is missing (fp is then
+ * still open), or 1 if PLplot aborted (message in plot_abort_msg). */
+static int render_locked(const prep_figure *pf, const char *dev, FILE *fp)
+{
+    if (!device_available(dev))
+        return -1;
+    PLINT strm = 0;
+    plot_abort_msg[0] = '\0';
+    plsabort(abort_handler);
+    plmkstrm(&strm);
+    plsdev(dev);
+    plsfile(fp);
+    plspage(0.0, 0.0, (PLINT)pf->width, (PLINT)pf->height, 0, 0);
+    plscmap0n(NCOL0);
+    for (PLINT i = 0; i < NCOL0; i++)
+        plscol0(i, palette[i][0], palette[i][1], palette[i][2]);
+    plscolbg(255, 255, 255);
+    plinit();
+    plschr(0.0, 1.0);
+    draw_figure(pf);
+    plend1();
+    plsabort(NULL);
+    return plot_abort_msg[0] ? 1 : 0;
+}
+
+/* cairo's SVG surface writes width="1200pt" height="800pt" with a viewBox of
+ * the same numbers; make them px (same length, so patched in place), which
+ * is the size that was asked for.  Then fsync, as ds_outfile_commit does. */
+static int finish_tmp(const char *tmp, int svg)
+{
+    FILE *fp = fopen(tmp, svg ? "r+b" : "rb");
+    if (!fp)
+        return -1;
+    int bad = 0;
+    if (svg) {
+        char head[1024];
+        size_t n = fread(head, 1, sizeof head - 1, fp);
+        head[n] = '\0';
+        const char *attr[2] = {" width=\"", " height=\""};
+        for (int a = 0; a < 2 && !bad; a++) {
+            char *p = strstr(head, attr[a]);
+            char *q = p ? strchr(p + strlen(attr[a]), '"') : NULL;
+            if (q && q - p > 2 && q[-2] == 'p' && q[-1] == 't') {
+                bad |= fseek(fp, (long)(q - 2 - head), SEEK_SET) != 0;
+                bad |= fwrite("px", 1, 2, fp) != 2;
+            }
+        }
+        bad |= fflush(fp) != 0;
+    }
+    struct stat st;
+    bad |= fstat(fileno(fp), &st) != 0 || st.st_size == 0;
+    bad |= fsync(fileno(fp)) != 0;
+    bad |= fclose(fp) != 0;
+    return bad ? -1 : 0;
+}
+
+static int render_file(const prep_figure *pf, const char *dev, const char *path, ds_error *err)
+{
+    char tmp[1200];
+    ds_outfile_tmpname(tmp, sizeof tmp, path);
+    FILE *fp = fopen(tmp, "wb");
+    if (!fp)
+        return ds_error_set(err, DS_ERR_IO, "cannot write plot %s: %s", path, strerror(errno));
+    char msg[sizeof plot_abort_msg];
+    pthread_mutex_lock(&plot_lock);
+    int r = render_locked(pf, dev, fp);
+    memcpy(msg, plot_abort_msg, sizeof msg);
+    pthread_mutex_unlock(&plot_lock);
+    if (r < 0) {
+        fclose(fp);
+        remove(tmp);
+        return ds_error_set(err, DS_ERR_IO, "cannot write plot %s: PLplot driver \"%s\" is not installed (package plplot-driver-cairo)", path, dev);
+    }
+    if (r > 0) {
+        remove(tmp);
+        return ds_error_set(err, DS_ERR_IO, "cannot write plot %s: PLplot: %s", path, msg);
+    }
+    if (finish_tmp(tmp, strcmp(dev, "svgcairo") == 0) != 0) {
+        remove(tmp);
+        return ds_error_set(err, DS_ERR_IO, "cannot write plot %s: the %s driver produced an empty or unwritable file", path, dev);
+    }
+    return ds_outfile_rename(tmp, path, err);
+}
+
+ds_plot_panel ds_plot_panel_default(void)
+{
+    ds_plot_panel p;
+    memset(&p, 0, sizeof p);
+    p.xmin = p.xmax = p.ymin = p.ymax = NAN;
+    p.span_x0 = p.span_x1 = NAN;
+    return p;
+}
+
+int ds_plot_write(const ds_plot_figure *fig, const char *path_stem, int width_px, int height_px, ds_error *err)
+{
+    int st = validate(fig, path_stem, width_px, height_px, err);
+    if (st)
+        return st;
+    char png[1024], svg[1024];
+    if (snprintf(png, sizeof png, "%s.png", path_stem) >= (int)sizeof png ||
+        snprintf(svg, sizeof svg, "%s.svg", path_stem) >= (int)sizeof svg)
+        return ds_error_set(err, DS_ERR_IO, "plot path too long: %s", path_stem);
+    prep_figure pf;
+    st = prepare(fig, width_px, height_px, &pf, err);
+    if (!st)
+        st = render_file(&pf, "pngcairo", png, err);
+    if (!st) {
+        st = render_file(&pf, "svgcairo", svg, err);
+        if (st)
+            remove(png); /* both or neither */
+    }
+    prep_free(&pf);
+    return st;
+}

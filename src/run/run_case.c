@@ -1,0 +1,190 @@
+/* run_case.c — one case: model, integration, streamed outputs (see dentsim/run.h). */
+#include "dentsim/run.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "dentsim/contact.h"
+#include "dentsim/outfile.h"
+#include "run_internal.h"
+
+void ds_run_options_default(ds_run_options *o)
+{
+    memset(o, 0, sizeof *o);
+    o->write_signal = true;
+}
+
+static double run_clock(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Streams one sample: CSV rows and running statistics. */
+static int run_sample(void *ctx, long k, double t, const double *out, const double *qb)
+{
+    (void)k;
+    ds_run_sink *s = ctx;
+    for (int i = 0; i < s->n_outputs; i++)
+        ds_moments_add(&s->moments[i], out[i]);
+    for (int j = 0; j < s->balls; j++)
+        if (qb[j] > s->max_ball_force)
+            s->max_ball_force = qb[j];
+    if (s->signal.fp && ds_csv_row(s->signal.fp, t, out, s->n_outputs) < 0)
+        return DS_ERR_IO;
+    if (s->forces.fp && ds_csv_row(s->forces.fp, t, qb, s->balls) < 0)
+        return DS_ERR_IO;
+    return DS_OK;
+}
+
+static bool run_dir_has_run(const char *dir)
+{
+    char p[1100];
+    snprintf(p, sizeof p, "%s/summary.json", dir);
+    if (access(p, F_OK) == 0)
+        return true;
+    snprintf(p, sizeof p, "%s/signal.csv", dir);
+    return access(p, F_OK) == 0;
+}
+
+/* Prepare outdir: refuse an existing run without force; create it. */
+static int run_prepare_dir(const ds_run_options *o, bool *created, ds_error *err)
+{
+    struct stat st;
+    *created = false;
+    if (stat(o->outdir, &st) == 0) {
+        if (!S_ISDIR(st.st_mode))
+            return ds_error_set(err, DS_ERR_INPUT, "output %s exists and is not a directory",
+                                o->outdir);
+        if (!o->force && run_dir_has_run(o->outdir))
+            return ds_error_set(err, DS_ERR_INPUT,
+                                "%s already holds a run; use --force to replace it or -o to "
+                                "choose another directory", o->outdir);
+        return DS_OK;
+    }
+    int r = ds_mkdir_p(o->outdir, err);
+    if (r == DS_OK)
+        *created = true;
+    return r;
+}
+
+static int run_open(ds_run_sink *s, const ds_config *cfg, const ds_run_options *o, ds_error *err)
+{
+    char p[1100];
+    snprintf(p, sizeof p, "%s/signal.csv", o->outdir);
+    int st = ds_outfile_open(&s->signal, p, err);
+    if (st)
+        return st;
+    fputs("t", s->signal.fp);
+    for (int i = 0; i < s->n_outputs; i++)
+        fprintf(s->signal.fp, ",%s", s->model->type->output_names[i]);
+    fputc('\n', s->signal.fp);
+    if (!cfg->output.forces)
+        return DS_OK;
+    snprintf(p, sizeof p, "%s/forces.csv", o->outdir);
+    st = ds_outfile_open(&s->forces, p, err);
+    if (st)
+        return st;
+    fputs("t", s->forces.fp);
+    for (int j = 0; j < s->balls; j++)
+        fprintf(s->forces.fp, ",Q%d", j);
+    fputc('\n', s->forces.fp);
+    return DS_OK;
+}
+
+static void run_abort(ds_run_sink *s)
+{
+    ds_outfile_abort(&s->signal);
+    ds_outfile_abort(&s->forces);
+    ds_outfile_abort(&s->summary);
+}
+
+static int run_commit(ds_run_sink *s, ds_error *err)
+{
+    int st = DS_OK;
+    if (s->signal.fp)
+        st = ds_outfile_commit(&s->signal, err);
+    if (st == DS_OK && s->forces.fp)
+        st = ds_outfile_commit(&s->forces, err);
+    if (st == DS_OK && s->summary.fp)
+        st = ds_outfile_commit(&s->summary, err);
+    return st;
+}
+
+static void run_fill_result(ds_run_result *res, const ds_run_sink *s)
+{
+    res->n_outputs = s->n_outputs;
+    for (int i = 0; i < s->n_outputs; i++) {
+        res->output_names[i] = s->model->type->output_names[i];
+        ds_moments_stats(&s->moments[i], &res->stats[i]);
+    }
+    res->max_ball_force = s->max_ball_force;
+    res->stiffness = s->model->sys.stiffness;
+    ds_frequencies_compute(&res->frequencies, &s->model->sys.geo);
+}
+
+static int run_simulate(ds_run_sink *sink, const ds_config *cfg, const ds_run_options *o,
+                        ds_run_result *res, ds_error *err)
+{
+    ds_sim_request rq = {
+        .model = sink->model,
+        .settle_time = cfg->simulation.settle_time,
+        .duration = cfg->simulation.duration,
+        .sample_rate = cfg->simulation.sample_rate,
+        .rtol = cfg->simulation.rtol,
+        .atol = cfg->simulation.atol,
+        .stepper = o->stepper,
+        .want_ball_forces = true,
+        .sample = run_sample,
+        .sample_ctx = sink,
+        .progress = o->progress,
+        .progress_ctx = o->progress_ctx,
+        .stop = o->stop,
+    };
+    return ds_simulate(&rq, &res->integrator, err);
+}
+
+int ds_run_case(const ds_config *cfg, const ds_run_options *o, ds_run_result *res, ds_error *err)
+{
+    double t0 = run_clock();
+    memset(res, 0, sizeof *res);
+    ds_run_sink sink;
+    memset(&sink, 0, sizeof sink);
+    sink.model = ds_model_alloc(cfg, err);
+    if (!sink.model)
+        return err ? err->status : DS_ERR_INPUT;
+    sink.n_outputs = sink.model->type->n_outputs;
+    sink.balls = sink.model->sys.geo.balls;
+    for (int i = 0; i < sink.n_outputs; i++)
+        ds_moments_init(&sink.moments[i]);
+    bool created = false;
+    int st = DS_OK;
+    if (o->outdir)
+        st = run_prepare_dir(o, &created, err);
+    if (st == DS_OK && o->outdir && o->write_signal)
+        st = run_open(&sink, cfg, o, err);
+    if (st == DS_OK)
+        st = run_simulate(&sink, cfg, o, res, err);
+    if (st == DS_OK) {
+        run_fill_result(res, &sink);
+        res->wall_seconds = run_clock() - t0;
+        if (o->outdir)
+            st = ds_run_write_summary(&sink.summary, o->outdir, cfg, res, err);
+    }
+    if (st == DS_OK)
+        st = run_commit(&sink, err);
+    if (st != DS_OK) {
+        run_abort(&sink);
+        if (created)
+            rmdir(o->outdir); /* only succeeds if we left it empty */
+    }
+    res->wall_seconds = run_clock() - t0;
+    ds_model_free(sink.model);
+    return st;
+}

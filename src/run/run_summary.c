@@ -1,0 +1,74 @@
+/* run_summary.c — summary.json of a run. */
+#include <cjson/cJSON.h>
+#include <stdlib.h>
+
+#include "dentsim/outfile.h"
+#include "dentsim/params.h"
+#include "run_internal.h"
+
+static cJSON *summary_stats(const ds_stats *s)
+{
+    cJSON *o = cJSON_CreateObject();
+    cJSON_AddNumberToObject(o, "mean", s->mean);
+    cJSON_AddNumberToObject(o, "rms", s->rms);
+    cJSON_AddNumberToObject(o, "peak", s->peak);
+    cJSON_AddNumberToObject(o, "p2p", s->p2p);
+    cJSON_AddNumberToObject(o, "crest", s->crest);
+    cJSON_AddNumberToObject(o, "kurtosis", s->kurtosis);
+    cJSON_AddNumberToObject(o, "skewness", s->skewness);
+    return o;
+}
+
+static cJSON *summary_frequencies(const ds_frequencies *f)
+{
+    cJSON *o = cJSON_CreateObject();
+    cJSON_AddNumberToObject(o, "shaft_hz", f->shaft_hz);
+    cJSON_AddNumberToObject(o, "ftf_hz", f->ftf_hz);
+    cJSON_AddNumberToObject(o, "bpfo_hz", f->bpfo_hz);
+    cJSON_AddNumberToObject(o, "bpfi_hz", f->bpfi_hz);
+    cJSON_AddNumberToObject(o, "bsf_hz", f->bsf_hz);
+    return o;
+}
+
+static cJSON *summary_build(const ds_config *cfg, const ds_run_result *res)
+{
+    cJSON *root = cJSON_CreateObject();
+    char *cj = ds_config_to_json(cfg);
+    cJSON_AddItemToObject(root, "config", cj ? cJSON_Parse(cj) : cJSON_CreateNull());
+    free(cj);
+    cJSON_AddNumberToObject(root, "stiffness", res->stiffness);
+    cJSON_AddItemToObject(root, "frequencies", summary_frequencies(&res->frequencies));
+    cJSON *stats = cJSON_AddObjectToObject(root, "stats");
+    for (int i = 0; i < res->n_outputs; i++)
+        if (res->output_names[i][0] != 'x' && res->output_names[i][0] != 'y')
+            cJSON_AddItemToObject(stats, res->output_names[i], summary_stats(&res->stats[i]));
+    cJSON_AddNumberToObject(root, "max_ball_force", res->max_ball_force);
+    cJSON *in = cJSON_AddObjectToObject(root, "integrator");
+    cJSON_AddStringToObject(in, "method", res->integrator.method);
+    cJSON_AddNumberToObject(in, "steps", (double)res->integrator.steps);
+    cJSON_AddNumberToObject(in, "rejected", (double)res->integrator.rejected);
+    cJSON_AddNumberToObject(in, "rhs_evaluations", (double)res->integrator.rhs_evaluations);
+    cJSON_AddNumberToObject(root, "samples", (double)res->integrator.samples);
+    cJSON_AddNumberToObject(root, "sample_rate", cfg->simulation.sample_rate);
+    cJSON_AddNumberToObject(root, "wall_seconds", res->wall_seconds);
+    return root;
+}
+
+int ds_run_write_summary(ds_outfile *f, const char *dir, const ds_config *cfg,
+                         const ds_run_result *res, ds_error *err)
+{
+    cJSON *root = summary_build(cfg, res);
+    char *text = cJSON_Print(root);
+    cJSON_Delete(root);
+    if (!text)
+        return ds_error_set(err, DS_ERR_NOMEM, "out of memory for summary.json");
+    char path[1100];
+    snprintf(path, sizeof path, "%s/summary.json", dir);
+    int st = ds_outfile_open(f, path, err);
+    if (st == DS_OK && fputs(text, f->fp) < 0) {
+        ds_outfile_abort(f);
+        st = ds_error_set(err, DS_ERR_IO, "cannot write %s", path);
+    }
+    free(text);
+    return st;
+}

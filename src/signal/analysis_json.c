@@ -1,0 +1,114 @@
+/* analysis_json.c — an analysis as JSON (the shape is in dentsim/signal.h). */
+#include "dentsim/signal.h"
+
+#include <stdlib.h>
+
+#include <cjson/cJSON.h>
+
+static cJSON *stats_json(const ds_stats *s, size_t n)
+{
+    cJSON *o = cJSON_CreateObject();
+    cJSON_AddNumberToObject(o, "n", (double)n);
+    cJSON_AddNumberToObject(o, "mean", s->mean);
+    cJSON_AddNumberToObject(o, "rms", s->rms);
+    cJSON_AddNumberToObject(o, "peak", s->peak);
+    cJSON_AddNumberToObject(o, "peak_to_peak", s->p2p);
+    cJSON_AddNumberToObject(o, "crest_factor", s->crest);
+    cJSON_AddNumberToObject(o, "kurtosis", s->kurtosis);
+    cJSON_AddNumberToObject(o, "skewness", s->skewness);
+    return o;
+}
+
+static cJSON *line_json(const ds_fault_line *L)
+{
+    cJSON *o = cJSON_CreateObject();
+    cJSON_AddNumberToObject(o, "expected_hz", L->expected_hz);
+    cJSON_AddNumberToObject(o, "hz", L->hz);
+    cJSON_AddNumberToObject(o, "amplitude", L->amplitude);
+    cJSON_AddNumberToObject(o, "median", L->median);
+    cJSON_AddNumberToObject(o, "ratio_to_median", L->ratio);
+    return o;
+}
+
+/* A family: its fundamental's fields at top level, then harmonics 1..3. */
+static cJSON *family_json(const ds_fault_family *F)
+{
+    cJSON *o = line_json(&F->harmonic[0]);
+    cJSON *h = cJSON_AddArrayToObject(o, "harmonics");
+    for (int k = 0; k < DS_FAULT_HARMONICS; k++) {
+        cJSON *l = line_json(&F->harmonic[k]);
+        cJSON_AddNumberToObject(l, "order", k + 1);
+        cJSON_AddItemToArray(h, l);
+    }
+    if (F->has_sidebands) {
+        cJSON *sb = cJSON_AddArrayToObject(o, "sidebands");
+        for (int k = 0; k < DS_FAULT_HARMONICS; k++) {
+            cJSON *l = line_json(&F->lower[k]), *u = line_json(&F->upper[k]);
+            cJSON_AddNumberToObject(l, "order", k + 1);
+            cJSON_AddStringToObject(l, "side", "lower");
+            cJSON_AddNumberToObject(u, "order", k + 1);
+            cJSON_AddStringToObject(u, "side", "upper");
+            cJSON_AddItemToArray(sb, l);
+            cJSON_AddItemToArray(sb, u);
+        }
+    }
+    cJSON_AddNumberToObject(o, "score", F->score);
+    cJSON_AddNumberToObject(o, "support", F->support);
+    cJSON_AddBoolToObject(o, "stands_out", F->stands_out);
+    return o;
+}
+
+static cJSON *envelope_json(const ds_analysis *a)
+{
+    cJSON *e = cJSON_CreateObject();
+    double band[2] = {a->band_lo_hz, a->band_hi_hz};
+    cJSON_AddItemToObject(e, "band_hz", cJSON_CreateDoubleArray(band, 2));
+    cJSON_AddStringToObject(e, "band_source", a->band_from_kurtogram ? "kurtogram" : "given");
+    cJSON_AddNumberToObject(e, "level", a->band_level);
+    cJSON_AddNumberToObject(e, "kurtosis", a->band_kurtosis);
+    cJSON_AddNumberToObject(e, "df_hz", a->envelope.df);
+    cJSON_AddNumberToObject(e, "peak_hz", a->peak_hz);
+    cJSON_AddNumberToObject(e, "peak_amplitude", a->peak_amplitude);
+    if (a->have_faults) {
+        cJSON *lines = cJSON_AddObjectToObject(e, "lines");
+        for (int id = 0; id < DS_FAULT_FAMILIES; id++)
+            cJSON_AddItemToObject(lines, ds_fault_family_key(id),
+                                  family_json(&a->faults.family[id]));
+    }
+    return e;
+}
+
+static cJSON *freqs_json(const ds_frequencies *f)
+{
+    cJSON *o = cJSON_CreateObject();
+    cJSON_AddNumberToObject(o, "shaft_hz", f->shaft_hz);
+    cJSON_AddNumberToObject(o, "ftf_hz", f->ftf_hz);
+    cJSON_AddNumberToObject(o, "bpfo_hz", f->bpfo_hz);
+    cJSON_AddNumberToObject(o, "bpfi_hz", f->bpfi_hz);
+    cJSON_AddNumberToObject(o, "bsf_hz", f->bsf_hz);
+    return o;
+}
+
+char *ds_analysis_to_json(const ds_analysis *a)
+{
+    cJSON *root = cJSON_CreateObject();
+    if (!root)
+        return NULL;
+    cJSON_AddNumberToObject(root, "sample_rate", a->fs);
+    cJSON_AddItemToObject(root, "stats", stats_json(&a->stats, a->n));
+    cJSON *sp = cJSON_AddObjectToObject(root, "spectrum");
+    cJSON_AddNumberToObject(sp, "df_hz", a->spectrum.df);
+    cJSON_AddItemToObject(root, "envelope", envelope_json(a));
+    if (a->have_faults) {
+        cJSON_AddItemToObject(root, "frequencies", freqs_json(&a->freqs));
+        cJSON_AddStringToObject(root, "strongest", ds_fault_family_key(a->faults.strongest));
+        cJSON_AddStringToObject(root, "verdict", ds_fault_family_key(a->faults.verdict));
+        cJSON_AddStringToObject(root, "verdict_label", ds_fault_family_label(a->faults.verdict));
+    } else {
+        cJSON_AddStringToObject(root, "verdict", "unknown");
+        cJSON_AddStringToObject(root, "verdict_label", "no shaft speed: fault lines not searched");
+    }
+    char *text = cJSON_Print(root);
+    cJSON_Delete(root);
+    return text;
+}

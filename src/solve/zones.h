@@ -1,0 +1,30 @@
+/* zones.h — when balls are inside defect zones (internal).
+ *
+ * For ball j and defect d the relative angle psi = phi_j - theta_d moves at
+ * the constant rate Omega_d (cage speed for the outer race, cage minus shaft
+ * speed for the inner race).  The ball is in the zone while
+ * |wrap(psi)| <= alpha_d = zone_d / R_d + slip margin.  Entry times follow in
+ * closed form, so the integrator can end a step exactly at the next entry. */
+#ifndef DS_ZONES_H
+#define DS_ZONES_H
+
+#include <stdbool.h>
+
+#include "dentsim/model.h"
+
+typedef struct ds_zones {
+    int n;
+    double rate[DS_MAX_DENTS];       /* Omega_d, rad/s */
+    double half_angle[DS_MAX_DENTS]; /* alpha_d, rad */
+    double hcap[DS_MAX_DENTS];       /* step cap inside the zone, s */
+} ds_zones;
+
+void ds_zones_init(ds_zones *z, const ds_system *s, double fraction);
+
+/* True if some ball is inside some zone at t; then *hcap is the smallest cap
+ * that applies.  Otherwise *t_next is the earliest entry time after t
+ * (INFINITY if none). */
+bool ds_zones_query(const ds_zones *z, const ds_system *s, double t, double *t_next,
+                    double *hcap);
+
+#endif

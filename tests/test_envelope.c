@@ -1,0 +1,321 @@
+/* test_envelope.c — the finite-ball envelope against analytic limits and an
+ * independent brute-force maximisation (MODEL.md §4). */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+
+#include "check.h"
+#include "dentsim/defect.h"
+
+/* 6205 (MODEL.md §9): D 7.94 mm, d_m 39.04 mm, 9 balls, 1797 rpm. */
+static ds_geometry g6205(void)
+{
+    double D = 7.94e-3, dm = 39.04e-3, ws = 1797.0 * 2.0 * M_PI / 60.0, gam = D / dm;
+    return (ds_geometry){.balls = 9, .ball_radius = D / 2, .pitch_radius = dm / 2,
+                         .gamma = gam, .inner_radius = (dm - D) / 2,
+                         .outer_radius = (dm + D) / 2, .shaft_speed = ws,
+                         .cage_speed = 0.5 * ws * (1.0 - gam)};
+}
+
+static ds_dent_params dent(const char *shape, ds_race race, double Dd, double Hd, double Hs,
+                           double ss, double ls, bool env)
+{
+    ds_dent_params p = {.race = race, .diameter = Dd, .depth = Hd, .shoulder_height = Hs,
+                        .shoulder_location = ss, .shoulder_width = ls, .ball_envelope = env};
+    snprintf(p.shape, sizeof p.shape, "%s", shape);
+    return p;
+}
+
+static ds_dent_params default_dent(void)
+{
+    return dent("dent", DS_RACE_OUTER, 0.3e-3, 5e-6, 1e-6, 0.17e-3, 30e-6, true);
+}
+
+static double sag(double R, double u) { return R - sqrt(R * R - u * u); }
+
+/* Independent oracle: max over v of z(v) - sag(v - s), v sampled every
+ * 20 nm over the support (plus its kinks: 0, +-a, +-s_s, +-extent), the flat
+ * race beyond the support sampled likewise. */
+static double brute(const ds_defect *d, double s)
+{
+    const ds_dent_params *p = ds_defect_params(d);
+    double R = ds_defect_rolling_radius(d);
+    double a = 0.5 * p->diameter, ss = p->shoulder_location;
+    double ext = p->shoulder_height > 0 ? ss + p->shoulder_width * log(p->shoulder_height / 1e-12)
+                                        : a;
+    double lo = fmax(s - R * 0.999999, -ext - 1e-3), hi = fmin(s + R * 0.999999, ext + 1e-3);
+    double best = ds_defect_profile(d, s);
+    double dv = 2e-8;
+    for (double v = lo; v <= hi; v += dv) {
+        double c = ds_defect_profile(d, v) - sag(R, v - s);
+        if (c > best)
+            best = c;
+    }
+    double special[] = {0, a, -a, ss, -ss, ext, -ext, ext + 1e-15, -ext - 1e-15};
+    for (int k = 0; k < 9; k++) {
+        double v = special[k];
+        if (fabs(v - s) < R) {
+            double c = ds_defect_profile(d, v) - sag(R, v - s);
+            if (c > best)
+                best = c;
+        }
+    }
+    return best;
+}
+
+static ds_defect *make(ds_dent_params p)
+{
+    ds_geometry g = g6205();
+    ds_error err;
+    ds_defect *d = ds_defect_alloc(&p, &g, &err);
+    if (!d)
+        printf("alloc failed: %s\n", err.message);
+    return d;
+}
+
+static void test_wide_dent_reaches_bottom(void)
+{
+    for (int r = 0; r < 2; r++) {
+        ds_defect *d = make(dent("dent", r, 3e-3, 5e-6, 0, 0, 0, true));
+        ds_defect_figures f;
+        ds_defect_figures_compute(d, &f);
+        check_rel(r ? "a wide dent lets the ball reach -H_d on the inner race"
+                    : "a wide dent lets the ball reach -H_d on the outer race",
+                  f.deepest, -5e-6, 0.01);
+        check_abs("the wide dent's deepest point is at its centre", f.deepest_s, 0.0, 1e-6);
+        ds_defect_free(d);
+    }
+}
+
+static void test_narrow_dent_chord_drop(void)
+{
+    double a = 0.05e-3, deep[2];
+    for (int r = 0; r < 2; r++) {
+        ds_defect *d = make(dent("dent", r, 0.1e-3, 20e-6, 0, 0, 0, true));
+        double R = ds_defect_rolling_radius(d);
+        ds_geometry g = g6205();
+        check_rel("the rolling radius is r_b (1 +- gamma)", R,
+                  g.ball_radius * (r ? 1 - g.gamma : 1 + g.gamma), 1e-14);
+        ds_defect_figures f;
+        ds_defect_figures_compute(d, &f);
+        check_rel(r ? "a narrow inner-race dent drops the ball by the chord sag R_x - sqrt(R_x^2 - a^2)"
+                    : "a narrow outer-race dent drops the ball by the chord sag R_x - sqrt(R_x^2 - a^2)",
+                  f.deepest, -sag(R, a), 0.01);
+        check_rel("the envelope table at s = 0 is the chord sag to 1e-9", ds_defect_eval(d, 0.0),
+                  -sag(R, a), 1e-9);
+        deep[r] = f.deepest;
+        /* The ball rests on the nearer rim: e = -sag(a - |s|), so |e| exceeds
+         * 1e-3 of its maximum over 2 (a - u*), sag(u*) = 1e-3 sag(a). */
+        double d3 = 1e-3 * sag(R, a), us = sqrt(d3 * (2 * R - d3));
+        check_rel("the narrow dent disturbs the ball over 2 (a - u*) with sag(u*) = 1e-3 sag(a)",
+                  f.disturbed_width, 2 * (a - us), 1e-3);
+        check_rel("the crossing time is the disturbed width over the crossing speed",
+                  f.crossing_time, f.disturbed_width / ds_defect_crossing_speed(d), 1e-12);
+        ds_defect_free(d);
+    }
+    check_true("the ball drops deeper into a narrow dent on the inner race than on the outer",
+               deep[1] < deep[0]);
+}
+
+static void test_shoulder_bridging(void)
+{
+    ds_defect *d = make(default_dent());
+    double R = ds_defect_rolling_radius(d), Hs = 1e-6, ss = 0.17e-3;
+    ds_defect_figures f;
+    ds_defect_figures_compute(d, &f);
+    double chord = Hs - sag(R, ss);
+    printf("      default dent: deepest %.6g m at %.3g m, crest-to-crest chord %.6g m\n",
+           f.deepest, f.deepest_s, chord);
+    check_true("with shoulders the ball bridges crest to crest: deepest e >= H_s - sag(s_s)",
+               f.deepest >= chord);
+    check_true("with shoulders the ball stays above the dent bottom: deepest e > -H_d / 2",
+               f.deepest > -2.5e-6);
+    check_rel("the deepest e with shoulders equals the brute-force maximisation", f.deepest,
+              brute(d, 0.0), 1e-6);
+    double tol = ds_defect_grid_error(d), h = ds_defect_grid_step(d);
+    check_abs("the ball reaches H_s on top of the entry crest (e(-s_s) = H_s within the grid error)",
+              ds_defect_eval(d, -ss), Hs, tol);
+    check_abs("the ball reaches H_s on top of the exit crest (e(s_s) = H_s within the grid error)",
+              ds_defect_eval(d, ss), Hs, tol);
+    check_abs("the entry crest figure is H_s", f.crest_lead, Hs, tol);
+    check_abs("the entry crest sits at -s_s within one grid step", f.crest_lead_s, -ss, h);
+    check_abs("the exit crest figure is H_s", f.crest_trail, Hs, tol);
+    check_abs("the exit crest sits at +s_s within one grid step", f.crest_trail_s, ss, h);
+    ds_defect_free(d);
+}
+
+/* Envelope >= profile on the nodes (exactly) and off them (within the
+ * grid error bound); off-grid values within the bound of the oracle. */
+static void test_envelope_bounds(const char *what, ds_dent_params p)
+{
+    ds_defect *d = make(p);
+    char name[200];
+    double h = ds_defect_grid_step(d), L = ds_defect_zone(d), tol = ds_defect_grid_error(d);
+    long m = lround(L / h), below = 0;
+    for (long k = -m; k <= m; k++) {
+        double s = (double)k * h;
+        if (ds_defect_eval(d, s) < ds_defect_profile(d, s))
+            below++;
+    }
+    snprintf(name, sizeof name, "%s: the envelope is never below the profile on the grid", what);
+    check_int(name, below, 0);
+    double worst = -HUGE_VAL, worst_or = 0.0, worst_node = 0.0;
+    below = 0;
+    for (int k = 0; k < 1600; k++) {
+        double s = -L + 2 * L * (k + 0.37) / 1600.0; /* off the nodes */
+        double e = ds_defect_eval(d, s);
+        if (e < ds_defect_profile(d, s) - tol)
+            below++;
+        if (k % 8 == 0) {
+            double o = brute(d, s);
+            if (fabs(e - o) > worst_or)
+                worst_or = fabs(e - o);
+            double sn = (double)lround(s / h) * h;
+            double on = fabs(ds_defect_eval(d, sn) - brute(d, sn));
+            if (on > worst_node)
+                worst_node = on;
+        }
+        if (e - ds_defect_profile(d, s) > worst)
+            worst = e - ds_defect_profile(d, s);
+    }
+    snprintf(name, sizeof name,
+             "%s: off the grid the envelope is not below the profile by more than the grid "
+             "error %.3g m", what, tol);
+    check_int(name, below, 0);
+    snprintf(name, sizeof name, "%s: the table nodes equal the brute-force envelope (to 1e-13 m)",
+             what);
+    check_abs(name, worst_node, 0.0, 1e-13);
+    snprintf(name, sizeof name,
+             "%s: off-grid the envelope is within the grid error bound of the brute force", what);
+    check_abs(name, worst_or, 0.0, tol);
+    printf("      %s: h = %.3g m, grid error bound %.3g m, worst off-grid error %.3g m\n", what, h,
+           tol, worst_or);
+    /* The worst cell: the largest second difference (a kink where the ball
+     * switches contact), probed densely against the oracle. */
+    double dmax = 0.0, sk = 0.0, wk = 0.0;
+    for (long k = -m + 1; k < m; k++) {
+        double s = (double)k * h;
+        double d2 = fabs(ds_defect_eval(d, s + h) - 2 * ds_defect_eval(d, s) +
+                         ds_defect_eval(d, s - h));
+        if (d2 > dmax && k != 0) { /* k = 0: the symmetric kink sits on the node */
+            dmax = d2;
+            sk = s;
+        }
+    }
+    for (int k = 0; k <= 100; k++) {
+        double s = sk - h + 2 * h * k / 100.0;
+        wk = fmax(wk, fabs(ds_defect_eval(d, s) - brute(d, s)));
+    }
+    printf("      %s: worst cell at s = %.6g m: error %.3g m (bound %.3g m)\n", what, sk, wk, tol);
+    snprintf(name, sizeof name,
+             "%s: in the cells around the sharpest kink the envelope is within the grid error "
+             "bound of the brute force", what);
+    check_abs(name, wk, 0.0, tol);
+    snprintf(name, sizeof name, "%s: beyond the zone the envelope is 0 (flat race)", what);
+    check_true(name, ds_defect_eval(d, L) == 0.0 && ds_defect_eval(d, -L * 1.0001) == 0.0 &&
+                         ds_defect_eval(d, 1.0) == 0.0);
+    ds_defect_free(d);
+}
+
+static void test_flat_without_shoulder(void)
+{
+    ds_defect *d = make(dent("dent", DS_RACE_OUTER, 0.3e-3, 5e-6, 0, 0, 0, true));
+    double a = 0.15e-3, L = ds_defect_zone(d), worst = 0.0;
+    for (int k = 0; k <= 100; k++) {
+        double s = a + (L - a) * k / 100.0;
+        worst = fmax(worst, fmax(fabs(ds_defect_eval(d, s)), fabs(ds_defect_eval(d, -s))));
+    }
+    check_abs("without a shoulder the envelope is 0 on the flat race |s| >= a", worst, 0.0, 0.0);
+    ds_defect_free(d);
+}
+
+static void test_envelope_off(void)
+{
+    ds_dent_params p = default_dent();
+    p.ball_envelope = false;
+    ds_defect *d = make(p);
+    long differ = 0;
+    for (int k = -2000; k <= 2000; k++) {
+        double s = k * 0.37e-6;
+        if (ds_defect_eval(d, s) != ds_defect_profile(d, s))
+            differ++;
+    }
+    check_int("with the envelope off e equals z exactly", differ, 0);
+    check_rel("with the envelope off the ball reaches the dent bottom -H_d (plus the shoulder tails)",
+              ds_defect_eval(d, 0.0), -5e-6 + 1e-6 * exp(-0.17e-3 / 30e-6), 1e-12);
+    check_true("with the envelope off there is no table", ds_defect_grid_step(d) == 0.0);
+    ds_defect_free(d);
+}
+
+static void test_rectangular(void)
+{
+    ds_defect *d = make(dent("rectangular", DS_RACE_OUTER, 0.3e-3, 5e-6, 0, 0, 0, true));
+    double R = ds_defect_rolling_radius(d);
+    check_rel("a narrow rectangular spall drops the ball by the chord sag of its edges",
+              ds_defect_eval(d, 0.0), -sag(R, 0.15e-3), 1e-9);
+    ds_defect_free(d);
+    d = make(dent("rectangular", DS_RACE_OUTER, 3e-3, 5e-6, 0, 0, 0, true));
+    R = ds_defect_rolling_radius(d);
+    check_rel("a wide rectangular spall lets the ball reach its bottom", ds_defect_eval(d, 0.0),
+              -5e-6, 1e-12);
+    /* e = max(-H_d, -sag(a - |s|)): kinks off the nodes where the ball
+     * leaves the bottom, |s| = a - sqrt(2 R H_d - H_d^2). */
+    double a = 1.5e-3, sk = a - sqrt(2 * R * 5e-6 - 25e-12), h = ds_defect_grid_step(d);
+    double tol = ds_defect_grid_error(d), worst = 0.0;
+    for (int k = -500; k <= 500; k++) {
+        double s = sk + 10 * h * k / 500.0;
+        double ex = fmax(-5e-6, -sag(R, a - s));
+        worst = fmax(worst, fabs(ds_defect_eval(d, s) - ex));
+    }
+    printf("      wide spall: worst error %.3g m near its kink, bound %.3g m, h %.3g m\n", worst,
+           tol, h);
+    check_abs("near the kink where the ball leaves a wide spall's bottom the error is within the "
+              "grid error bound", worst, 0.0, tol);
+    check_true("the grid error bound there is not more than 4x the worst error",
+               tol <= 4.0 * worst);
+    ds_defect_free(d);
+}
+
+static void test_cost(void)
+{
+    ds_dent_params p = default_dent();
+    ds_geometry g = g6205();
+    ds_error err;
+    struct timespec t0, t1;
+    int reps = 10;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    for (int i = 0; i < reps; i++)
+        ds_defect_free(ds_defect_alloc(&p, &g, &err));
+    clock_gettime(CLOCK_MONOTONIC, &t1);
+    double tab = ((double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec)) / reps;
+    ds_defect *d = ds_defect_alloc(&p, &g, &err);
+    double L = ds_defect_zone(d), sum = 0.0;
+    long n = 10000000;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    for (long i = 0; i < n; i++) /* half the calls inside the zone */
+        sum += ds_defect_eval(d, -2 * L + 4 * L * (double)(i % 9973) / 9973.0);
+    clock_gettime(CLOCK_MONOTONIC, &t1);
+    double ev = ((double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec)) / (double)n;
+    printf("      cost (default dent, informational): tabulation %.3g ms for %ld nodes, "
+           "eval %.3g ns/call (half in the zone; checksum %.3g)\n",
+           tab * 1e3, lround(2 * L / ds_defect_grid_step(d)) + 1, ev * 1e9, sum);
+    ds_defect_free(d);
+}
+
+int main(void)
+{
+    test_wide_dent_reaches_bottom();
+    test_narrow_dent_chord_drop();
+    test_shoulder_bridging();
+    test_envelope_bounds("default dent", default_dent());
+    test_envelope_bounds("inner-race dent",
+                         dent("dent", DS_RACE_INNER, 0.3e-3, 5e-6, 1e-6, 0.17e-3, 30e-6, true));
+    test_envelope_bounds("rectangular spall",
+                         dent("rectangular", DS_RACE_OUTER, 0.3e-3, 5e-6, 0, 0, 0, true));
+    test_flat_without_shoulder();
+    test_envelope_off();
+    test_rectangular();
+    test_cost();
+    return check_summary();
+}
