@@ -68,7 +68,7 @@ set(DS_PY /usr/bin/python3)
 file(GLOB DS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/test_*.c)
 foreach(f ${DS_TEST_SOURCES})
   get_filename_component(n ${f} NAME_WE)
-  add_executable(${n} ${f} ${CMAKE_SOURCE_DIR}/tests/check.c)
+  add_executable(${n} ${f} ${CMAKE_SOURCE_DIR}/tests/check.c ${CMAKE_SOURCE_DIR}/tests/sim_fixture.c)
   target_include_directories(${n} PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/src)
   target_compile_options(${n} PRIVATE -Wall -Wextra)
   target_compile_definitions(${n} PRIVATE _XOPEN_SOURCE=700

@@ -49,15 +49,18 @@ def settle_of(summary):
     for key in ("settle_time", "settle_seconds"):
         if key in summary:
             return float(summary[key])
-    sim = summary.get("simulation", {})
-    if isinstance(sim, dict) and "settle_time" in sim:
-        return float(sim["settle_time"])
+    for sim in (summary.get("simulation"), summary.get("config", {}).get("simulation")):
+        if isinstance(sim, dict) and "settle_time" in sim:
+            return float(sim["settle_time"])
     return 0.05
 
 
 def duration_of(summary):
     if "duration" in summary:
         return float(summary["duration"])
+    sim = summary.get("config", {}).get("simulation", {})
+    if isinstance(sim, dict) and "duration" in sim:
+        return float(sim["duration"])
     n, fs = summary.get("samples"), summary.get("sample_rate")
     return float(n) / float(fs)
 

@@ -11,7 +11,8 @@
 # Environment: DENTSIM (default build/dentsim), PYTHON (default /usr/bin/python3,
 # which has numpy and scipy), REF_DURATION (default 1 s, about 25 s of Python),
 # REPEAT (default 3), KEEP=1 keeps the work directory, REF_ONLY=1 runs only
-# the reference.
+# the reference, C_ARGS adds arguments to `dentsim run` (default --no-plots:
+# plots are not part of the simulation being timed).
 set -eu
 
 here=$(cd "$(dirname "$0")" && pwd)
@@ -22,6 +23,7 @@ PYTHON=${PYTHON:-/usr/bin/python3}
 REF_DURATION=${REF_DURATION:-1}
 REPEAT=${REPEAT:-3}
 REF_ONLY=${REF_ONLY:-0}
+C_ARGS=${C_ARGS---no-plots}
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/dentsim-bench.XXXXXX")
 if [ "${KEEP:-0}" = 1 ]; then
@@ -43,7 +45,8 @@ c_run() {
     label=$1 dir=$2 dur=$3
     shift 3
     t0=$(now)
-    if ! "$@" "$DENTSIM" run --force -o "$dir" --set "simulation.duration=$dur" \
+    # shellcheck disable=SC2086  # C_ARGS is a list of words
+    if ! "$@" "$DENTSIM" run --force -o "$dir" --set "simulation.duration=$dur" $C_ARGS \
             >"$dir.log" 2>&1; then
         echo "bench: dentsim failed ($label):" >&2
         cat "$dir.log" >&2
@@ -64,12 +67,14 @@ if [ "$REF_ONLY" != 1 ]; then
         c_run free "$work/free$i" 1 env
         if [ -n "$pin" ]; then
             echo "bench: dentsim, 1 s, run $i of $REPEAT ($pin)" >&2
+            # shellcheck disable=SC2086  # $pin is a command and its arguments
             c_run pinned "$work/pin$i" 1 $pin
         fi
         i=$((i + 1))
     done
     if ! "$PYTHON" -c "import sys; sys.exit(0 if float('$REF_DURATION') == 1.0 else 1)"; then
         echo "bench: dentsim, $REF_DURATION s (for the statistics)" >&2
+        # shellcheck disable=SC2086
         c_run same "$work/same" "$REF_DURATION" ${pin:-env}
     fi
 fi
@@ -83,4 +88,6 @@ set +e
 "$PYTHON" "$here/compare.py" "$work"
 rc=$?
 set -e
+# with REF_ONLY there is nothing to compare: the reference's figures suffice
+if [ "$REF_ONLY" = 1 ] && [ "$rc" -eq 2 ]; then rc=0; fi
 exit $rc

@@ -115,7 +115,7 @@ static void print_text(const static_result *r, const ds_config *cfg, const ds_ge
     printf("Static load distribution (healthy bearing, F_r = %.1f N along +x)\n", fr);
     /* y is zero to rounding for a symmetric ball set: do not print "-0.0000". */
     const double y_um = fabs(ld->y) < 1e-9 * fabs(ld->x) ? 0.0 : ld->y * 1e6;
-    printf("  inner-race displacement     x = %.4f um, y = %.4f um  (%d Newton iterations)\n",
+    printf("  inner-race displacement     x = %.4f um, y = %.4f um  (%d iterations)\n",
            ld->x * 1e6, y_um, ld->iterations);
     printf("  loaded balls                %d of %d\n", ld->loaded_balls, cfg->bearing.balls);
     printf("  most loaded ball            %d at %.1f deg: Q_max = %.2f N  (Z Q_max / F_r = %.3f;\n"

@@ -10,6 +10,7 @@
 
 #include "check.h"
 #include "dentsim/params.h"
+#include "io/params_table.h"
 
 static const double pi = 3.14159265358979323846;
 
@@ -217,8 +218,31 @@ static void check_errors(const char *path)
     check_contains("the message names the [dent] line", err.message, "line 1");
 }
 
+/* The table's invariant: each default parses and lies within its bounds,
+ * and each bound itself parses in the row's kind of unit. */
+static void check_table(void)
+{
+    int bad = 0;
+    for (size_t i = 0; i < ds_params_count; i++) {
+        const ds_param *p = &ds_params[i];
+        ds_config c;
+        ds_config_default(&c);
+        ds_error err;
+        double v;
+        if (ds_param_assign(p, ds_param_address(p, &c, 0), p->def, &err) != DS_OK ||
+            (p->min && ds_units_parse(p->min, p->kind, &v, &err) != DS_OK) ||
+            (p->max && ds_units_parse(p->max, p->kind, &v, &err) != DS_OK)) {
+            printf("      %s.%s: %s\n", p->section, p->key, err.message);
+            bad++;
+        }
+    }
+    check_int("every table default and bound parses and is in range", bad, 0);
+    check_true("the table has every key of config.h (47 rows)", ds_params_count == 47);
+}
+
 int main(void)
 {
+    check_table();
     char path[64];
     snprintf(path, sizeof path, "/tmp/ds_test_config_%ld.ini", (long)getpid());
     check_defaults();

@@ -290,16 +290,20 @@ static void test_cost(void)
     clock_gettime(CLOCK_MONOTONIC, &t1);
     double tab = ((double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec)) / reps;
     ds_defect *d = ds_defect_alloc(&p, &g, &err);
-    double L = ds_defect_zone(d), sum = 0.0;
+    double L = ds_defect_zone(d), sum = 0.0, ns[2];
     long n = 10000000;
-    clock_gettime(CLOCK_MONOTONIC, &t0);
-    for (long i = 0; i < n; i++) /* half the calls inside the zone */
-        sum += ds_defect_eval(d, -2 * L + 4 * L * (double)(i % 9973) / 9973.0);
-    clock_gettime(CLOCK_MONOTONIC, &t1);
-    double ev = ((double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec)) / (double)n;
-    printf("      cost (default dent, informational): tabulation %.3g ms for %ld nodes, "
-           "eval %.3g ns/call (half in the zone; checksum %.3g)\n",
-           tab * 1e3, lround(2 * L / ds_defect_grid_step(d)) + 1, ev * 1e9, sum);
+    for (int w = 0; w < 2; w++) { /* w = 0: inside the zone, 1: on the flat race */
+        double lo = w ? 1.5 * L : -L, span = w ? 10 * L : 2 * L;
+        clock_gettime(CLOCK_MONOTONIC, &t0);
+        for (long i = 0; i < n; i++)
+            sum += ds_defect_eval(d, lo + span * (double)(i % 9973) / 9973.0);
+        clock_gettime(CLOCK_MONOTONIC, &t1);
+        ns[w] = 1e9 * ((double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec)) /
+                (double)n;
+    }
+    printf("      cost (default dent, informational): tabulation %.3g ms for %ld nodes; "
+           "ds_defect_eval %.3g ns/call inside the zone, %.3g ns/call outside (checksum %.3g)\n",
+           tab * 1e3, lround(2 * L / ds_defect_grid_step(d)) + 1, ns[0], ns[1], sum);
     ds_defect_free(d);
 }
 

@@ -3,9 +3,9 @@
  *
  * Oracles: the PNG IHDR chunk (bytes 16–23, big-endian width and height);
  * the SVG root's width/height attributes; cairo's SVG output draws text as
- * one <use> glyph reference per non-blank character, so the difference in
- * <use> count between a figure with and without a text equals the number of
- * non-blank characters of that text; marker lines and spikes are located
+ * one <use> glyph reference per character (blanks included), so the
+ * difference in <use> count between a figure with and without a text equals
+ * the number of characters of that text; marker lines and spikes are located
  * through the path coordinates, whose mapping from data must be affine. */
 #include <dirent.h>
 #include <math.h>
@@ -377,10 +377,11 @@ static void test_title_glyphs(void)
     int st = ds_plot_write(&a, OUT "/title_a", 900, 600, &err) | ds_plot_write(&b, OUT "/title_b", 900, 600, &err);
     check_int("two figures differing only in their title are written", st, DS_OK);
     check_files("900×600 figure", OUT "/title_a", 900, 600);
-    /* "Dent #1: 2×BPFO µm" has 15 non-blank characters; '#' is drawn, not
-     * taken as a PLplot escape */
-    check_int("the title is drawn with one glyph per non-blank character",
-              count_glyphs(OUT "/title_a.svg") - count_glyphs(OUT "/title_b.svg"), 15);
+    /* "Dent #1: 2×BPFO µm" has 18 characters (blanks included: cairo emits a
+     * <use> for a blank glyph too); '#' is drawn, not taken as a PLplot
+     * escape, which would swallow it and the character after it */
+    check_int("the title is drawn with one glyph per character",
+              count_glyphs(OUT "/title_a.svg") - count_glyphs(OUT "/title_b.svg"), 18);
 }
 
 static void test_profile_and_force(void)

@@ -16,7 +16,7 @@
  *   sag(u) = R_x - sqrt(R_x^2 - u^2)  (drop of the ball surface at offset u)
  * With the envelope off e = z, evaluated directly (exact, no table).
  *
- * Zone.  e may differ from 0 only for |s| < L,
+ * Zone.  e may differ from 0 only for |s| <= L,
  *   L = extent + sqrt(2 R_x z+ - z+^2) + 4 h,   z+ = max(0, max z) (x 1.01),
  * because beyond it every raised point is farther than the ball can reach
  * (sag > z+) and the race is flat; ds_defect_eval returns 0 there at once.
@@ -27,7 +27,7 @@
  * the cap binds).  Each node value is the exact maximum: the flat race
  * outside the support contributes -sag(distance to the nearest flat point)
  * in closed form; support points contribute from a scan of the grid,
- * refined by a golden-section search around the best node.
+ * refined by Brent's method (GSL) around the best node.
  *
  * Interpolation (GSL linear, index computed directly; the table is immutable
  * and shared by threads) errs by at most
@@ -37,9 +37,12 @@
  * contacts e has a kink and the linear error is up to h |jump of e'| / 4
  * (0 when the kink is on a node, as the symmetric bridging kink at s = 0
  * is).  ds_defect_grid_error() returns max(h^2 kappa/8, max over cells of
- * D_i D_{i+1} / (D_i + D_{i+1})), D_i = |e_{i+1} - 2 e_i + e_{i-1}|: the
- * second term is exact for an isolated kink and 4x the smooth-stretch error,
- * so the whole is an a-posteriori estimate that covers both cases.
+ * D_i D_{i+1} / (D_i + D_{i+1}) + min(D_i, D_{i+1})/8), D_i = |e_{i+1} -
+ * 2 e_i + e_{i-1}|: the second term is exact for an isolated kink (plus the
+ * curvature beside it) and 5x the smooth-stretch error, so the whole is an
+ * a-posteriori estimate that covers both cases.  For the default dent
+ * (MODEL.md §9) h = 0.15 um and the estimate is 8.2e-10 m, set by the kink
+ * where the ball leaves the shoulder's outer flank for its crest.
  */
 #ifndef DENTSIM_DEFECT_H
 #define DENTSIM_DEFECT_H
@@ -90,7 +93,7 @@ typedef struct ds_defect ds_defect;
 ds_defect *ds_defect_alloc(const ds_dent_params *p, const ds_geometry *g, ds_error *err);
 void ds_defect_free(ds_defect *d); /* NULL is a no-op */
 
-/* Envelope e(s) (or z(s) with the envelope off), m; 0 outside the zone.
+/* Envelope e(s) (or z(s) with the envelope off), m; 0 for |s| > zone.
  * Hot path: no allocation, thread-safe on a shared defect. */
 double ds_defect_eval(const ds_defect *d, double s);
 /* Raw profile z(s), m. */
@@ -120,6 +123,7 @@ double ds_defect_relative_rate(const ds_defect *d);
 /* Surface speed at which a ball crosses the defect, m/s (> 0). */
 double ds_defect_crossing_speed(const ds_defect *d);
 const ds_dent_params *ds_defect_params(const ds_defect *d);
+/* True for a shape whose extent is 0 (shape none): e = 0 everywhere. */
 bool ds_defect_is_none(const ds_defect *d);
 
 /* Key figures of a defect, from its envelope (m, s), found on the grid

@@ -4,7 +4,10 @@
  * at angle phi_j with
  *   delta_j = x cos phi_j + y sin phi_j - P_d/2,  Q_j = K max(delta_j, 0)^{3/2}
  * and the displacement solves  sum_j Q_j cos phi_j = F_r,
- * sum_j Q_j sin phi_j = 0  (GSL multiroot, Newton with analytic Jacobian).
+ * sum_j Q_j sin phi_j = 0.  This is the minimum of the convex potential
+ * U = sum_j (2/5) K max(delta_j, 0)^{5/2} - F_r x: GSL BFGS descends U to
+ * settle the load zone (global convergence), then GSL multiroot hybridsj
+ * (Newton with the analytic Jacobian) polishes quadratically.
  * Stribeck's limit for zero clearance and many balls: Z Q_max / F_r -> 4.37
  * (= 1 / J_r(1/2), J_r the radial load integral).  The force balance is met
  * to 1e-9 of F_r.
@@ -30,7 +33,7 @@ typedef struct ds_loaddist {
     double stiffness_xx;             /* d(sum Q cos)/dx at the solution, N/m */
     double stiffness_yy;             /* d(sum Q sin)/dy, N/m */
     double stiffness_xy;             /* d(sum Q cos)/dy = d(sum Q sin)/dx, N/m */
-    int iterations;                  /* Newton iterations used, 1 */
+    int iterations;                  /* BFGS + Newton iterations used, 1 */
 } ds_loaddist;
 
 /* Solve the force balance for the balls at phi_j = phi_0 + 2 pi j/Z, contact
@@ -40,7 +43,7 @@ typedef struct ds_loaddist {
  * solution, k_xx = sum 1.5 K delta_j^{1/2} cos^2 phi_j over loaded balls.
  * fr = 0 gives the centred race.  Returns DS_ERR_INPUT for balls outside
  * 3..DS_MAX_BALLS, k <= 0, fr < 0 or non-finite values, DS_ERR_NUMERIC if
- * Newton does not converge. */
+ * the solve does not converge.  Pure function of its arguments (thread-safe). */
 int ds_loaddist_solve(ds_loaddist *ld, int balls, double phi0, double k,
                       double fr, double pd, ds_error *err);
 

@@ -27,7 +27,7 @@
  * Text is literal: PLplot's escape character '#' is escaped, so labels
  * cannot use PLplot's #u/#d sequences; use Unicode (a_x, m/s², µm) instead.
  * The cairo SVG driver draws text as glyph outlines (<symbol>/<use>, one
- * <use> per non-blank character), not as <text> elements, so the SVG cannot
+ * <use> per character), not as <text> elements, so the SVG cannot
  * be searched for its labels.
  *
  * Thread safety: PLplot keeps global state (its stream table, the current

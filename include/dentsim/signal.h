@@ -15,9 +15,9 @@
  * frequencies and everything outside the band set to zero); the squared
  * envelope |z|^2 minus its mean is transformed as above (whole record).
  *
- * Fast kurtogram (Antoni, MSSP 21 (2007) 108-124), binary tree variant with
- * FFT-domain band filtering: level k (0..K) splits [0, fs/2] into 2^k bands
- * [i fs/2^{k+1}, (i+1) fs/2^{k+1}]; each band's complex envelope c (shifted
+ * Fast kurtogram (Antoni, MSSP 21 (2007) 108-124), 1/3-binary tree with
+ * FFT-domain band filtering: a row of B bands (B = 1, 2, 3, 4, 6, 8, ...,
+ * 2^K) splits [0, fs/2] into [i fs/(2B), (i+1) fs/(2B)]; each band's complex envelope c (shifted
  * to baseband, sampled at about twice its bandwidth) gives the spectral
  * kurtosis K = <|c|^4>/<|c|^2>^2 - 2 (0 for Gaussian noise, large for
  * repetitive impulses).  The band with the largest K is chosen.
@@ -80,26 +80,35 @@ int ds_envelope_spectrum(ds_spectrum *s, const double *x, size_t n, double fs, d
 /* ---- fast kurtogram ------------------------------------------------------ */
 
 #define DS_KURTOGRAM_MAX_LEVEL 12
+#define DS_KURTOGRAM_MAX_ROWS (2 * DS_KURTOGRAM_MAX_LEVEL)
 
 typedef struct ds_kurtogram_options {
-    int levels;              /* deepest level K, 0..DS_KURTOGRAM_MAX_LEVEL; default 6 */
+    int levels;              /* deepest level K, 1..DS_KURTOGRAM_MAX_LEVEL; 0: 6 */
     double min_bandwidth_hz; /* narrower bands are not candidates, Hz; 0: all */
 } ds_kurtogram_options;
 
+/* Rows of the 1/3-binary tree: 1, 2, 3, 4, 6, 8, 12, ... 2^K bands, i.e.
+ * Antoni's levels 0, 1, 1.6, 2, 2.6, 3, ... K.  The thirds put band centres
+ * on the binary tree's edges (fs/4 is an edge at every binary level). */
 typedef struct ds_kurtogram {
-    int levels;         /* K: levels 0..K were computed */
+    int rows;                              /* rows computed */
+    int bands[DS_KURTOGRAM_MAX_ROWS];      /* bands in row r, each fs/(2 bands) wide */
+    double level[DS_KURTOGRAM_MAX_ROWS];   /* Antoni's level label of row r */
+    size_t offset[DS_KURTOGRAM_MAX_ROWS];  /* row r, band i at kurtosis[offset[r] + i] */
+    double *kurtosis;   /* spectral kurtosis; NaN if not a candidate (too
+                           narrow or empty); owned */
     double fs;          /* sample rate, Hz */
-    double *kurtosis;   /* level k, band i at [(1 << k) - 1 + i]; NaN if not a
-                           candidate (too narrow or empty); owned */
-    int best_level;     /* level of the chosen band */
-    int best_index;     /* band index within its level */
+    int best_row;       /* row of the chosen band */
+    int best_index;     /* band index within its row */
+    double best_level;  /* its level label (0, 1, 1.6, ...) */
     double best_lo_hz;  /* chosen band, Hz */
     double best_hi_hz;
     double best_kurtosis; /* its spectral kurtosis, 1 */
 } ds_kurtogram;
 
 /* Fast kurtogram of x (the mean is removed first).  opt may be NULL
- * (defaults).  On success kg owns an array freed by ds_kurtogram_free. */
+ * (defaults).  On success kg owns an array freed by ds_kurtogram_free;
+ * the largest K wins, a tie goes to the wider band. */
 int ds_kurtogram_compute(ds_kurtogram *kg, const double *x, size_t n, double fs,
                          const ds_kurtogram_options *opt, ds_error *err);
 void ds_kurtogram_free(ds_kurtogram *kg);
@@ -201,7 +210,7 @@ typedef struct ds_analysis {
     double band_lo_hz;         /* envelope band used, Hz */
     double band_hi_hz;
     bool band_from_kurtogram;
-    int band_level;            /* kurtogram level of the band, -1 if given */
+    double band_level;         /* kurtogram level of the band (0, 1, 1.6, ...), -1 if given */
     double band_kurtosis;      /* spectral kurtosis of the band, 1 */
     double peak_hz;            /* strongest envelope line above 5 Hz, Hz */
     double peak_amplitude;     /* signal units^2 */

@@ -122,8 +122,8 @@ void ds_defect_free(ds_defect *d)
 
 double ds_defect_eval(const ds_defect *d, double s)
 {
-    if (!(fabs(s) < d->zone))
-        return 0.0; /* flat race (also: shape none, zone 0) */
+    if (!(fabs(s) <= d->zone))
+        return 0.0; /* flat race; |s| = zone still takes the profile's edge value */
     if (d->table)
         return ds_envelope_eval(&d->env, s);
     return d->type->profile(&d->p, s);

@@ -36,7 +36,7 @@ int ds_envelope_tabulate(ds_envelope *t, const ds_defect_type *type, const ds_de
 
 void ds_envelope_free(ds_envelope *t); /* releases the arrays; NULL-safe */
 
-/* Envelope at s, |s| < t->zone (the caller has checked). */
+/* Envelope at s, |s| <= t->zone (the caller has checked). */
 static inline double ds_envelope_eval(const ds_envelope *t, double s)
 {
     /* The uniform grid gives the cell directly; a pre-seeded stack

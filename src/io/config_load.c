@@ -170,6 +170,8 @@ static char *read_line(char *str, int num, void *stream)
     /* Leading white space is dropped so that inih never treats an indented
      * line as the continuation of the previous value. */
     char *s = buf;
+    if (c->line == 1 && !strncmp(s, "\xef\xbb\xbf", 3))
+        s += 3; /* a UTF-8 byte order mark */
     while (isspace((unsigned char)*s))
         s++;
     strip_comment(s);

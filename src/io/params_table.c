@@ -12,6 +12,7 @@
 #include <stdint.h>
 #include <stdio.h>
 #include <string.h>
+#include <strings.h>
 
 #include "dentsim/defect.h"
 
@@ -277,6 +278,7 @@ void ds_param_accepted(const ds_param *p, char *buf, size_t n)
         snprintf(buf, n, "any%s", extra);
 }
 
+/* value (white space around it ignored, case ignored) is `word`. */
 static bool word_is(const char *value, const char *word)
 {
     while (*value == ' ' || *value == '\t')
@@ -284,7 +286,7 @@ static bool word_is(const char *value, const char *word)
     size_t n = strlen(value);
     while (n > 0 && (value[n - 1] == ' ' || value[n - 1] == '\t'))
         n--;
-    return n == strlen(word) && !strncmp(value, word, n);
+    return n == strlen(word) && !strncasecmp(value, word, n);
 }
 
 static int assign_word(const ds_param *p, void *dst, const char *value, ds_error *err)

@@ -53,19 +53,19 @@ static const unsigned char palette[NCOL0][3] = {
     {148, 103, 189}, {140, 86, 75}, {227, 119, 194}, {127, 127, 127},
     {188, 189, 34}, {23, 190, 207}, {0, 0, 0},
     {215, 215, 215},                                   /* grid */
-    {222, 235, 247},                                   /* shaded band */
+    {255, 226, 186},                                   /* shaded band */
 };
 
 /* ---- layout, in character heights (PLplot scales text with the page:
  * about 20 px at 1200×800) */
 #define LAY_LEFT 7.0        /* y tick labels and y label */
-#define LAY_RIGHT 1.6
+#define LAY_RIGHT 2.6
 #define LAY_TITLE 2.6       /* band for the figure title */
-#define LAY_TOP 0.8         /* above each box */
+#define LAY_TOP 1.0         /* above each box */
 #define LAY_PTITLE 1.5      /* panel title line */
 #define LAY_ROW 1.35        /* one row of marker labels */
 #define LAY_BOTTOM 4.4      /* x tick labels and x label */
-#define LAY_CHAR_W 0.66     /* estimated width of one character */
+#define LAY_CHAR_W 0.80     /* width of one character, generous (capitals) */
 #define MAX_ROWS 3          /* rows of marker labels */
 #define MAX_LABEL 512       /* bytes of one escaped label */
 
@@ -131,10 +131,11 @@ static void widen_if_flat(double *lo, double *hi)
     *hi += d;
 }
 
-static int resolve_limits(prep_panel *pp, size_t k, ds_error *err)
+/* x window: the given limits, else the data range of all series. */
+static int resolve_x(prep_panel *pp, size_t k, ds_error *err)
 {
     const ds_plot_panel *p = pp->p;
-    double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+    double x0 = 0, x1 = 0;
     int any = 0;
     for (size_t i = 0; i < p->nseries; i++) {
         double lo = 0, hi = 0;
@@ -144,39 +145,50 @@ static int resolve_limits(prep_panel *pp, size_t k, ds_error *err)
         if (!any || hi > x1) x1 = hi;
         any = 1;
     }
-    if (!isnan(p->xmin)) x0 = p->xmin;
-    if (!isnan(p->xmax)) x1 = p->xmax;
     if ((isnan(p->xmin) || isnan(p->xmax)) && !any)
         return ds_error_set(err, DS_ERR_INPUT, "plot panel %zu has no finite x data and no x limits", k + 1);
-    if (isnan(p->xmin) && isnan(p->xmax))
-        widen_if_flat(&x0, &x1);
+    widen_if_flat(&x0, &x1);
+    if (!isnan(p->xmin)) x0 = p->xmin;
+    if (!isnan(p->xmax)) x1 = p->xmax;
     if (!(x0 < x1) || !isfinite(x0) || !isfinite(x1))
         return ds_error_set(err, DS_ERR_INPUT, "plot panel %zu: x limits [%g, %g] must be finite with min < max", k + 1, x0, x1);
+    pp->x0 = x0;
+    pp->x1 = x1;
+    return DS_OK;
+}
 
-    int anyy = y_range(p, x0, x1, &y0, &y1);
-    if ((isnan(p->ymin) || isnan(p->ymax)) && !anyy)
+/* y window (log10 units on a log axis): the given limits, else the range
+ * of the data inside the x window plus 5 % each side. */
+static int resolve_y(prep_panel *pp, size_t k, ds_error *err)
+{
+    const ds_plot_panel *p = pp->p;
+    double y0 = 0, y1 = 0;
+    int any = y_range(p, pp->x0, pp->x1, &y0, &y1);
+    if ((isnan(p->ymin) || isnan(p->ymax)) && !any)
         return ds_error_set(err, DS_ERR_INPUT, "plot panel %zu has no %sdata inside x in [%g, %g] and no y limits",
-                            k + 1, p->log_y ? "positive " : "finite ", x0, x1);
-    if (p->log_y) {
-        if (anyy && y0 < y1 * 1e-6) y0 = y1 * 1e-6;
-        if (anyy) { y0 = log10(y0); y1 = log10(y1); }
-        if (!isnan(p->ymin)) y0 = p->ymin > 0 ? log10(p->ymin) : NAN;
-        if (!isnan(p->ymax)) y1 = p->ymax > 0 ? log10(p->ymax) : NAN;
-    } else {
-        if (!isnan(p->ymin)) y0 = p->ymin;
-        if (!isnan(p->ymax)) y1 = p->ymax;
+                            k + 1, p->log_y ? "positive " : "finite ", pp->x0, pp->x1);
+    if (p->log_y && any) {
+        y0 = log10(fmax(y0, y1 * 1e-6)); /* at most 6 decades below the top */
+        y1 = log10(y1);
     }
-    if (isnan(p->ymin) || isnan(p->ymax)) {
-        widen_if_flat(&y0, &y1);
-        double m = 0.05 * (y1 - y0);
-        if (isnan(p->ymin)) y0 -= m;
-        if (isnan(p->ymax)) y1 += m;
-    }
+    widen_if_flat(&y0, &y1);
+    double m = 0.05 * (y1 - y0);
+    y0 -= m;
+    y1 += m;
+    if (!isnan(p->ymin)) y0 = !p->log_y ? p->ymin : p->ymin > 0 ? log10(p->ymin) : NAN;
+    if (!isnan(p->ymax)) y1 = !p->log_y ? p->ymax : p->ymax > 0 ? log10(p->ymax) : NAN;
     if (!(y0 < y1) || !isfinite(y0) || !isfinite(y1))
         return ds_error_set(err, DS_ERR_INPUT, "plot panel %zu: y limits [%g, %g] must be finite with min < max%s",
                             k + 1, p->ymin, p->ymax, p->log_y ? " and > 0 on a log axis" : "");
-    pp->x0 = x0; pp->x1 = x1; pp->y0 = y0; pp->y1 = y1;
+    pp->y0 = y0;
+    pp->y1 = y1;
     return DS_OK;
+}
+
+static int resolve_limits(prep_panel *pp, size_t k, ds_error *err)
+{
+    int st = resolve_x(pp, k, err);
+    return st ? st : resolve_y(pp, k, err);
 }
 
 /* ---- step 2: drawable points */
@@ -214,7 +226,7 @@ static void decimate(const ds_plot_series *s, size_t i0, size_t i1, double x0, d
     size_t i = i0;
     while (i < i1) {
         double c = floor((s->x[i] - x0) / (x1 - x0) * (double)ncols);
-        size_t imin = i, imax = i, j = i;
+        size_t imin = i, imax = i, j = i + 1; /* j > i: progress even if x[i] is NaN */
         for (; j < i1 && floor((s->x[j] - x0) / (x1 - x0) * (double)ncols) == c; j++) {
             if (!isfinite(s->y[j])) continue;
             if (!isfinite(s->y[imin]) || s->y[j] < s->y[imin]) imin = j;
@@ -291,7 +303,7 @@ static int assign_rows(prep_panel *pp, double box_chars)
         if (!isfinite(x) || x < pp->x0 || x > pp->x1)
             continue;
         double c = (x - pp->x0) / (pp->x1 - pp->x0) * box_chars;
-        double hw = 0.5 * LAY_CHAR_W * (double)label_chars(p->markers[i].label) + 0.4;
+        double hw = 0.5 * LAY_CHAR_W * (double)label_chars(p->markers[i].label) + 0.6;
         int r = 0;
         while (r < MAX_ROWS - 1 && c - hw < right[r]) r++;
         right[r] = c + hw;
@@ -400,6 +412,42 @@ static PLINT colour_index(ds_plot_colour c, size_t auto_pos, ds_plot_colour auto
     return (PLINT)c;
 }
 
+/* Dashes long enough to read as dashes at a glance: mark and gap in µm of
+ * the page (423 mm wide at 1200 px, so 1 mm ≈ 2.8 px). */
+static void dashed(int on)
+{
+    PLINT mark = 5000, space = 3500;
+    if (on)
+        plstyl(1, &mark, &space);
+    else
+        plstyl(0, NULL, NULL);
+}
+
+/* The corner for the legend: the one of top-right, top-left, bottom-right,
+ * bottom-left whose quarter-box region holds the fewest drawn points. */
+static PLINT legend_corner(const prep_panel *pp)
+{
+    static const PLINT pos[4] = {PL_POSITION_TOP | PL_POSITION_RIGHT, PL_POSITION_TOP | PL_POSITION_LEFT,
+                                 PL_POSITION_BOTTOM | PL_POSITION_RIGHT, PL_POSITION_BOTTOM | PL_POSITION_LEFT};
+    size_t cnt[4] = {0, 0, 0, 0};
+    for (size_t k = 0; k < pp->p->nseries; k++) {
+        const prep_series *s = &pp->series[k];
+        for (size_t i = 0; i < s->n; i++) {
+            double u = (s->x[i] - pp->x0) / (pp->x1 - pp->x0), v = (s->y[i] - pp->y0) / (pp->y1 - pp->y0);
+            int right = u >= 0.55 && u <= 1.0, left = u >= 0.0 && u <= 0.45;
+            int top = v >= 0.72 && v <= 1.0, bottom = v >= 0.0 && v <= 0.28;
+            cnt[0] += (size_t)(top && right);
+            cnt[1] += (size_t)(top && left);
+            cnt[2] += (size_t)(bottom && right);
+            cnt[3] += (size_t)(bottom && left);
+        }
+    }
+    int best = 0;
+    for (int c = 1; c < 4; c++)
+        if (cnt[c] < cnt[best]) best = c;
+    return pos[best];
+}
+
 static void draw_legend(const prep_panel *pp)
 {
     const ds_plot_panel *p = pp->p;
@@ -415,7 +463,7 @@ static void draw_legend(const prep_panel *pp)
         opt[n] = PL_LEGEND_LINE;
         tcol[n] = (PLINT)DS_PLOT_BLACK;
         lcol[n] = colour_index(s->colour, i, DS_PLOT_AUTO);
-        lsty[n] = s->dashed ? 2 : 1;
+        lsty[n] = s->dashed ? 3 : 1;
         lw[n] = 2.0;
         text[n] = esc(s->label, buf[n], MAX_LABEL);
         n++;
@@ -425,7 +473,7 @@ static void draw_legend(const prep_panel *pp)
     PLFLT lw_out, lh_out;
     plschr(0.0, 0.9);
     pllegend(&lw_out, &lh_out, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-             PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_INSIDE, 0.01, 0.02, 0.06,
+             legend_corner(pp) | PL_POSITION_INSIDE, 0.012, 0.025, 0.06,
              0, (PLINT)DS_PLOT_GREY, 1, 0, 0, n, opt, 0.8, 1.0, 1.8, 0.0, tcol, text,
              NULL, NULL, NULL, NULL, lcol, lsty, lw, NULL, NULL, NULL, NULL);
     plschr(0.0, 1.0);
@@ -441,13 +489,13 @@ static void draw_markers(const prep_panel *pp)
         const ds_plot_marker *m = &p->markers[i];
         PLFLT x[2] = {m->x, m->x}, y[2] = {pp->y0, pp->y1};
         plcol0(colour_index(m->colour, 0, DS_PLOT_RED));
-        pllsty(2);
+        dashed(1);
         plwidth(1.5);
         plline(2, x, y);
-        pllsty(1);
+        dashed(0);
         if (m->label && *m->label) {
             double pos = (m->x - pp->x0) / (pp->x1 - pp->x0);
-            double disp = LAY_TOP * 0.5 + LAY_ROW * (double)pp->row[i] + 0.15;
+            double disp = LAY_TOP * 0.5 + LAY_ROW * (double)pp->row[i] + 0.3;
             plmtex("t", disp, pos, 0.5, esc(m->label, buf, sizeof buf));
         }
     }
@@ -469,17 +517,17 @@ static void draw_panel(const prep_panel *pp, double vx0, double vx1, double vy0,
     plcol0(COL_GRID);
     plwidth(1.0);
     plbox("g", 0, 0, p->log_y ? "gl" : "g", 0, 0);
+    draw_markers(pp); /* behind the data, so a peak at a marker stays whole */
     for (size_t i = 0; i < p->nseries; i++) {
         const prep_series *s = &pp->series[i];
         if (s->n < 2)
             continue;
         plcol0(colour_index(p->series[i].colour, i, DS_PLOT_AUTO));
-        pllsty(p->series[i].dashed ? 2 : 1);
+        dashed(p->series[i].dashed);
         plwidth(p->series[i].dashed ? 2.0 : 1.5);
         plline((PLINT)s->n, s->x, s->y);
-        pllsty(1);
+        dashed(0);
     }
-    draw_markers(pp);
     plcol0(DS_PLOT_BLACK);
     plwidth(1.2);
     plbox("bcnst", 0, 0, yopt, 0, 0);

@@ -36,7 +36,7 @@ static int choose_band(ds_analysis *a, const double *x, size_t n, const ds_frequ
     if (opt && (opt->band_lo_hz > 0.0 || opt->band_hi_hz > 0.0)) {
         a->band_lo_hz = opt->band_lo_hz;
         a->band_hi_hz = opt->band_hi_hz;
-        a->band_level = -1;
+        a->band_level = -1.0;
         return ds_band_kurtosis(x, n, a->fs, a->band_lo_hz, a->band_hi_hz, &a->band_kurtosis,
                                 err);
     }

@@ -1,4 +1,4 @@
-/* kurtogram.c — the fast kurtogram, binary tree with FFT-domain band
+/* kurtogram.c — the fast kurtogram, 1/3-binary tree with FFT-domain band
  * filtering (Antoni, "Fast computation of the kurtogram for the detection
  * of transient faults", MSSP 21 (2007) 108-124).
  *
@@ -42,14 +42,14 @@ static double band_kurtosis(const fftw_complex *X, size_t a, size_t b, fftw_comp
     return s4 / (s2 * s2) - 2.0;
 }
 
-/* Bins [a, b) of band i at level k: f in [i W, (i+1) W), W = fs/2^{k+1};
+/* Bins [a, b) of band i of `bands`: f in [i W, (i+1) W), W = fs/(2 bands);
  * the last band also takes the Nyquist bin. */
-static void band_bins(size_t nb, size_t n, int k, size_t i, size_t *a, size_t *b)
+static void band_bins(size_t nb, size_t n, int bands, int i, size_t *a, size_t *b)
 {
-    double per = (double)n / (double)(2u << k); /* bins per band (fractional) */
-    *a = (size_t)ceil((double)i * per);
-    *b = (size_t)ceil((double)(i + 1) * per);
-    if (i + 1 == ((size_t)1 << k) || *b > nb)
+    double per = (double)n / (2.0 * bands); /* bins per band (fractional) */
+    *a = (size_t)ceil(i * per);
+    *b = (size_t)ceil((i + 1) * per);
+    if (i + 1 == bands || *b > nb)
         *b = nb;
 }
 
@@ -107,42 +107,66 @@ void ds_kurtogram_free(ds_kurtogram *kg)
     memset(kg, 0, sizeof *kg);
 }
 
-/* Compute every band of level k into row[]; update the best band. */
-static int kurtogram_level(ds_kurtogram *kg, const fftw_complex *X, size_t n, int k,
-                           double min_bw, ds_error *err)
+/* Compute every band of row r into the kurtogram; update the best band. */
+static int kurtogram_row(ds_kurtogram *kg, const fftw_complex *X, size_t n, int r,
+                         double min_bw, ds_error *err)
 {
-    size_t nb = n / 2 + 1, bands = (size_t)1 << k;
-    double width = kg->fs / (double)(2u << k);
-    double *row = kg->kurtosis + (bands - 1);
-    for (size_t i = 0; i < bands; i++)
+    size_t nb = n / 2 + 1;
+    int bands = kg->bands[r];
+    double width = kg->fs / (2.0 * bands);
+    double *row = kg->kurtosis + kg->offset[r];
+    for (int i = 0; i < bands; i++)
         row[i] = NAN;
-    if (width < min_bw && k > 0)
+    if (width < min_bw && r > 0)
         return DS_OK;
-    size_t m = ds_fft_good_size(2 * ((size_t)ceil((double)n / (double)(2u << k)) + 1) + 2);
+    size_t m = ds_fft_good_size(2 * ((size_t)ceil((double)n / (2.0 * bands)) + 1) + 2);
     fftw_complex *buf = fftw_alloc_complex(m);
     fftw_plan p = buf ? ds_fft_plan_c2c(m, buf, buf, FFTW_BACKWARD) : NULL;
     if (!p) {
         fftw_free(buf);
-        return ds_error_set(err, DS_ERR_NOMEM, "kurtogram level %d: out of memory", k);
+        return ds_error_set(err, DS_ERR_NOMEM, "kurtogram row of %d bands: out of memory", bands);
     }
-    for (size_t i = 0; i < bands; i++) {
+    for (int i = 0; i < bands; i++) {
         size_t a, b;
-        band_bins(nb, n, k, i, &a, &b);
+        band_bins(nb, n, bands, i, &a, &b);
         if (b <= a)
             continue;
         row[i] = band_kurtosis(X, a, b, buf, m, p);
-        /* Strictly larger: on a tie the coarser (earlier) band wins. */
-        if (isfinite(row[i]) && (kg->best_level < 0 || row[i] > kg->best_kurtosis)) {
-            kg->best_level = k;
-            kg->best_index = (int)i;
+        /* Strictly larger: on a tie the wider (earlier) band wins. */
+        if (isfinite(row[i]) && (kg->best_row < 0 || row[i] > kg->best_kurtosis)) {
+            kg->best_row = r;
+            kg->best_index = i;
+            kg->best_level = kg->level[r];
             kg->best_kurtosis = row[i];
-            kg->best_lo_hz = (double)i * width;
-            kg->best_hi_hz = (double)(i + 1) * width;
+            kg->best_lo_hz = i * width;
+            kg->best_hi_hz = (i + 1) * width;
         }
     }
     ds_fft_destroy(p);
     fftw_free(buf);
     return DS_OK;
+}
+
+/* Rows 1, 2, 3, 4, 6, ... 2^K bands with their level labels; returns the
+ * number of kurtosis values. */
+static size_t layout(ds_kurtogram *kg, int levels)
+{
+    size_t total = 0;
+    int r = 0;
+    for (int k = 0; k <= levels; k++) {
+        kg->bands[r] = 1 << k;
+        kg->level[r] = k;
+        kg->offset[r] = total;
+        total += (size_t)kg->bands[r++];
+        if (k >= 1 && k < levels) { /* the third between 2^k and 2^(k+1) */
+            kg->bands[r] = 3 << (k - 1);
+            kg->level[r] = k + 0.6;
+            kg->offset[r] = total;
+            total += (size_t)kg->bands[r++];
+        }
+    }
+    kg->rows = r;
+    return total;
 }
 
 int ds_kurtogram_compute(ds_kurtogram *kg, const double *x, size_t n, double fs,
@@ -155,26 +179,25 @@ int ds_kurtogram_compute(ds_kurtogram *kg, const double *x, size_t n, double fs,
     if (st)
         return st;
     if (levels > DS_KURTOGRAM_MAX_LEVEL || (opt && opt->levels < 0))
-        return ds_error_set(err, DS_ERR_INPUT, "kurtogram: %d levels; accepted 0 to %d",
+        return ds_error_set(err, DS_ERR_INPUT, "kurtogram: %d levels; accepted 1 to %d",
                             opt ? opt->levels : levels, DS_KURTOGRAM_MAX_LEVEL);
     /* Levels whose bands would hold fewer than 4 bins carry no information. */
-    while (levels > 0 && (double)n / (double)(2u << levels) < 4.0)
+    while (levels > 1 && (double)n / (double)(2u << levels) < 4.0)
         levels--;
     fftw_complex *X = centred_spectrum(x, n, err);
     if (!X)
         return err ? err->status : DS_ERR_NOMEM;
-    kg->kurtosis = malloc((((size_t)2 << levels) - 1) * sizeof *kg->kurtosis);
+    kg->kurtosis = malloc(layout(kg, levels) * sizeof *kg->kurtosis);
     if (!kg->kurtosis) {
         fftw_free(X);
         return ds_error_set(err, DS_ERR_NOMEM, "kurtogram: out of memory");
     }
-    kg->levels = levels;
     kg->fs = fs;
-    kg->best_level = -1;
-    for (int k = 0; k <= levels && st == DS_OK; k++)
-        st = kurtogram_level(kg, X, n, k, min_bw, err);
+    kg->best_row = -1;
+    for (int r = 0; r < kg->rows && st == DS_OK; r++)
+        st = kurtogram_row(kg, X, n, r, min_bw, err);
     fftw_free(X);
-    if (st == DS_OK && kg->best_level < 0)
+    if (st == DS_OK && kg->best_row < 0)
         st = ds_error_set(err, DS_ERR_NUMERIC, "kurtogram: the signal has no energy in any band");
     if (st)
         ds_kurtogram_free(kg);

@@ -1,0 +1,318 @@
+/* cmd_analyze.c — `dentsim analyze FILE`: statistics, amplitude spectrum,
+ * kurtogram band, squared-envelope spectrum and bearing fault lines of a
+ * recording (a CSV, a MATLAB file such as the CWRU records, or a dentsim
+ * output directory).  MODEL.md §10. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cjson/cJSON.h>
+
+#include "cli.h"
+#include "dentsim/bearing.h"
+#include "dentsim/outfile.h"
+#include "dentsim/params.h"
+#include "dentsim/plot.h"
+#include "dentsim/recording.h"
+#include "dentsim/signal.h"
+
+#define RAD_S_PER_RPM (2.0 * 3.14159265358979323846 / 60.0)
+
+static void help(FILE *out)
+{
+    fprintf(out,
+            "usage: dentsim analyze FILE [--var NAME] [--channel DE|FE|BA] [--fs HZ]\n"
+            "                       [--rpm RPM] [--band LO:HI] [--levels N] [--set k=v ...]\n"
+            "                       [--json] [-o DIR] [--no-plots]\n\n"
+            "Analyse a vibration recording: statistics (kurtosis 3 for Gaussian noise),\n"
+            "Hann amplitude spectrum, the band of the largest spectral kurtosis (fast\n"
+            "kurtogram, levels 0..N, default 6), the squared-envelope spectrum of that\n"
+            "band, and the bearing fault lines FTF, BPFO, BPFI (with +-shaft sidebands),\n"
+            "BSF and 2xBSF with harmonics 1..3, each as its ratio to the local median.\n"
+            "A family stands out when its fundamental is >= 4x the median and a harmonic\n"
+            "or sideband >= 3x: one line alone is not a verdict.\n\n"
+            "FILE is\n"
+            "  a dentsim output directory (signal.csv + summary.json: rate, speed,\n"
+            "    frequencies and channel come from it; --channel names a column),\n"
+            "  a MATLAB .mat file (v5 or v7.3).  Case Western Reserve records are\n"
+            "    recognised: XNNN_DE_time (or --channel FE/BA) and the speed XNNNRPM;\n"
+            "    12 kHz for 12k_* files, 48 kHz for 48k_* and normal_* files,\n"
+            "  a CSV file with a header row (--var column; rate from a t column or --fs).\n\n"
+            "  --var NAME     variable or column to analyse\n"
+            "  --fs HZ        sample rate (overrides the file), e.g. 12000 or '12 kHz'\n"
+            "  --rpm RPM      shaft speed in rpm (overrides the file)\n"
+            "  --band LO:HI   envelope band in Hz instead of the kurtogram's\n"
+            "  --set k=v      bearing geometry, e.g. bearing.balls=8 (default: the 6205)\n"
+            "  --json         print the analysis as JSON (stats, envelope.band_hz,\n"
+            "                 envelope.kurtosis, envelope.peak_hz, envelope.lines, verdict)\n"
+            "  -o DIR         write spectrum.csv, envelope.csv, analysis.json (and plots)\n"
+            "  --no-plots     with -o: no PNG/SVG figures\n");
+}
+
+typedef struct analyze_args {
+    cli_opts o;
+    const char *file;
+    ds_recording_options rec;
+    double rpm;        /* rpm, 0: from the file */
+    double band[2];    /* Hz, 0 0: kurtogram */
+    int levels;
+} analyze_args;
+
+static int usage_error(const char *msg, const char *arg)
+{
+    fprintf(stderr, "dentsim analyze: %s '%s' (see dentsim analyze --help)\n", msg, arg);
+    return 2;
+}
+
+/* One analyze-specific option with its value at argv[*i + 1]. */
+static int parse_valued(analyze_args *a, const char *opt, const char *val)
+{
+    ds_error err;
+    char *end;
+    if (!strcmp(opt, "--var")) {
+        a->rec.var = val;
+    } else if (!strcmp(opt, "--channel")) {
+        a->rec.channel = val;
+    } else if (!strcmp(opt, "--fs")) {
+        if (ds_units_parse(val, DS_UNIT_FREQUENCY, &a->rec.fs, &err) || !(a->rec.fs > 0))
+            return usage_error("--fs needs a positive frequency, got", val);
+    } else if (!strcmp(opt, "--rpm")) {
+        a->rpm = strtod(val, &end);
+        if (end == val || *end || !(a->rpm > 0) || !isfinite(a->rpm))
+            return usage_error("--rpm needs a positive number of rpm, got", val);
+    } else if (!strcmp(opt, "--band")) {
+        if (sscanf(val, "%lf:%lf", &a->band[0], &a->band[1]) != 2 || !(a->band[0] >= 0) ||
+            !(a->band[1] > a->band[0]))
+            return usage_error("--band needs LO:HI in Hz with 0 <= LO < HI, got", val);
+    } else if (!strcmp(opt, "--levels")) {
+        long v = strtol(val, &end, 10);
+        if (end == val || *end || v < 1 || v > DS_KURTOGRAM_MAX_LEVEL)
+            return usage_error("--levels needs an integer 1..12, got", val);
+        a->levels = (int)v;
+    } else {
+        return -1;
+    }
+    return 0;
+}
+
+static int parse_args(analyze_args *a, int argc, char **argv)
+{
+    for (int i = 1; i < argc; i++) {
+        int r = cli_common_option(&a->o, argc, argv, &i);
+        if (r < 0)
+            return 2;
+        if (r > 0)
+            continue;
+        const char *s = argv[i];
+        if (s[0] == '-' && s[1] != '\0') {
+            if (i + 1 >= argc && strcmp(s, "--var") && strcmp(s, "--channel") &&
+                strcmp(s, "--fs") && strcmp(s, "--rpm") && strcmp(s, "--band") &&
+                strcmp(s, "--levels"))
+                return usage_error("unknown option", s);
+            if (i + 1 >= argc)
+                return usage_error("missing value for", s);
+            r = parse_valued(a, s, argv[i + 1]);
+            if (r < 0)
+                return usage_error("unknown option", s);
+            if (r > 0)
+                return r;
+            i++;
+            continue;
+        }
+        if (a->file)
+            return usage_error("only one FILE may be given; extra", s);
+        a->file = s;
+    }
+    if (!a->file && !a->o.help) {
+        fprintf(stderr, "dentsim analyze: no FILE given (see dentsim analyze --help)\n");
+        return 2;
+    }
+    return 0;
+}
+
+/* Characteristic frequencies: from a dentsim summary (scaled to --rpm), else
+ * the configured bearing (default 6205) at --rpm, the file's speed or the
+ * configured speed.  Returns an exit status. */
+static int fault_frequencies(ds_frequencies *f, const analyze_args *a, const ds_recording *rec)
+{
+    if (rec->have_frequencies && a->o.n_sets == 0) {
+        *f = rec->freqs;
+        if (a->rpm > 0) {
+            double k = a->rpm / 60.0 / f->shaft_hz;
+            f->shaft_hz *= k, f->ftf_hz *= k, f->bpfo_hz *= k, f->bpfi_hz *= k, f->bsf_hz *= k;
+        }
+        return 0;
+    }
+    ds_config cfg;
+    cli_opts o = a->o;
+    o.config = NULL;
+    int rc = cli_load_config(&cfg, &o);
+    if (rc)
+        return rc;
+    if (a->rpm > 0)
+        cfg.operation.speed = a->rpm * RAD_S_PER_RPM;
+    else if (rec->shaft_speed > 0)
+        cfg.operation.speed = rec->shaft_speed;
+    else if (!a->o.json)
+        fprintf(stderr, "dentsim analyze: %s gives no shaft speed; using %.0f rpm (--rpm)\n",
+                a->file, cfg.operation.speed / RAD_S_PER_RPM);
+    ds_geometry g;
+    ds_geometry_init(&g, &cfg);
+    ds_frequencies_compute(f, &g);
+    return 0;
+}
+
+static void print_line(const char *label, const ds_fault_family *F)
+{
+    printf("  %-6s %9.2f %9.2f %11.4g %8.1f", label, F->harmonic[0].expected_hz,
+           F->harmonic[0].hz, F->harmonic[0].amplitude, F->harmonic[0].ratio);
+    for (int h = 1; h < DS_FAULT_HARMONICS; h++)
+        printf(" %7.1f", F->harmonic[h].ratio);
+    if (F->has_sidebands)
+        printf("  sidebands %.1f/%.1f", F->lower[0].ratio, F->upper[0].ratio);
+    printf("%s\n", F->stands_out ? "  *" : "");
+}
+
+static void print_text(const analyze_args *a, const ds_recording *rec, const ds_analysis *an)
+{
+    const ds_stats *s = &an->stats;
+    printf("dentsim analyze — %s\n\n", rec->source);
+    printf("  signal %s: %zu samples at %g Hz (%.3f s), units %s\n", rec->name, rec->n, rec->fs,
+           (double)rec->n / rec->fs, rec->units[0] ? rec->units : "as in the file");
+    printf("  shaft %.1f rpm (%.3f Hz)\n\n", an->freqs.shaft_hz * 60.0, an->freqs.shaft_hz);
+    printf("  mean %.4g  rms %.4g  peak %.4g  peak-to-peak %.4g\n", s->mean, s->rms, s->peak,
+           s->p2p);
+    printf("  crest factor %.3f  kurtosis %.3f (3 for Gaussian)  skewness %.3f\n\n", s->crest,
+           s->kurtosis, s->skewness);
+    printf("  envelope band %.1f-%.1f Hz (%s", an->band_lo_hz, an->band_hi_hz,
+           an->band_from_kurtogram ? "kurtogram" : "given");
+    if (an->band_from_kurtogram)
+        printf(", level %g", an->band_level);
+    printf("), spectral kurtosis %.3f\n", an->band_kurtosis);
+    printf("  strongest envelope line %.2f Hz\n\n", an->peak_hz);
+    printf("  family  expected     found   amplitude  ratio   2x      3x   (ratio to local "
+           "median)\n");
+    for (int id = 0; id < DS_FAULT_FAMILIES; id++)
+        print_line(ds_fault_family_key(id), &an->faults.family[id]);
+    int v = an->faults.verdict;
+    printf("\n  verdict: %s%s%s%s\n", ds_fault_family_label(v), v >= 0 ? " (" : "",
+           v >= 0 ? ds_fault_family_key(v) : "", v >= 0 ? ")" : "");
+    (void)a;
+}
+
+/* The analysis JSON plus where it came from; caller frees. */
+static char *analysis_json(const ds_recording *rec, const ds_analysis *an)
+{
+    char *text = ds_analysis_to_json(an);
+    cJSON *j = text ? cJSON_Parse(text) : NULL;
+    free(text);
+    if (!j)
+        return NULL;
+    cJSON_AddStringToObject(j, "source", rec->source);
+    cJSON_AddStringToObject(j, "variable", rec->name);
+    cJSON_AddStringToObject(j, "units", rec->units);
+    cJSON_AddNumberToObject(j, "rpm", an->freqs.shaft_hz * 60.0);
+    text = cJSON_Print(j);
+    cJSON_Delete(j);
+    return text;
+}
+
+/* Figures of the spectra (src/plot/, dentsim/plot.h). */
+static int write_plots(const char *dir, const ds_recording *rec, const ds_analysis *an,
+                       ds_error *err)
+{
+    const ds_spectrum *sp = &an->spectrum, *en = &an->envelope;
+    size_t n = sp->n_bins > en->n_bins ? sp->n_bins : en->n_bins;
+    double *f = malloc(n * sizeof *f);
+    if (!f)
+        return ds_error_set(err, DS_ERR_NOMEM, "plots: out of memory");
+    for (size_t j = 0; j < n; j++)
+        f[j] = (double)j * sp->df;
+    bool g = !strcmp(rec->units, "g");
+    int st = ds_plot_spectrum(dir, "spectrum", f, sp->amplitude, sp->n_bins, 0.0, 1,
+                              g ? "amplitude (g)" : NULL, err);
+    for (size_t j = 0; j < en->n_bins; j++)
+        f[j] = (double)j * en->df;
+    const ds_frequencies *q = &an->freqs;
+    const ds_plot_marker marks[] = {
+        {q->ftf_hz, "FTF", DS_PLOT_AUTO},         {q->bpfo_hz, "BPFO", DS_PLOT_AUTO},
+        {2 * q->bpfo_hz, "2×BPFO", DS_PLOT_AUTO}, {3 * q->bpfo_hz, "3×BPFO", DS_PLOT_AUTO},
+        {q->bpfi_hz, "BPFI", DS_PLOT_AUTO},       {2 * q->bpfi_hz, "2×BPFI", DS_PLOT_AUTO},
+        {q->bsf_hz, "BSF", DS_PLOT_AUTO},         {2 * q->bsf_hz, "2×BSF", DS_PLOT_AUTO}};
+    double fmax = fmin(an->band_hi_hz - an->band_lo_hz, 4.0 * q->bpfi_hz);
+    if (!st)
+        st = ds_plot_envelope(dir, "envelope", f, en->amplitude, en->n_bins, fmax, marks,
+                              sizeof marks / sizeof marks[0], g ? "squared envelope (g²)" : NULL,
+                              err);
+    free(f);
+    return st;
+}
+
+static int write_outputs(const analyze_args *a, const ds_recording *rec, const ds_analysis *an,
+                         ds_error *err)
+{
+    const char *dir = a->o.outdir;
+    int st = ds_mkdir_p(dir, err);
+    if (!st)
+        st = ds_analysis_write_spectra(an, dir, err);
+    char *text = st ? NULL : analysis_json(rec, an);
+    if (!st && !text)
+        st = ds_error_set(err, DS_ERR_NOMEM, "analysis.json: out of memory");
+    if (!st) {
+        char path[1100];
+        snprintf(path, sizeof path, "%s/analysis.json", dir);
+        size_t len = strlen(text);
+        text = realloc(text, len + 2);
+        strcpy(text + len, "\n");
+        st = ds_outfile_write_text(path, text, err);
+    }
+    free(text);
+    if (!st && !a->o.no_plots)
+        st = write_plots(dir, rec, an, err);
+    return st;
+}
+
+static int run(int argc, char **argv)
+{
+    analyze_args a = {0};
+    int rc = parse_args(&a, argc, argv);
+    if (rc || a.o.help) {
+        if (a.o.help)
+            help(stdout);
+        return rc;
+    }
+    ds_error err;
+    ds_error_clear(&err);
+    ds_recording rec;
+    if (ds_recording_read(&rec, a.file, &a.rec, &err))
+        return cli_fail("analyze", &err);
+    ds_frequencies freqs;
+    rc = fault_frequencies(&freqs, &a, &rec);
+    ds_analysis an;
+    ds_analysis_options opt = {a.band[0], a.band[1], a.levels, 0.0, 0};
+    if (!rc && ds_analysis_run(&an, rec.x, rec.n, rec.fs, &freqs, &opt, &err))
+        rc = cli_fail("analyze", &err);
+    if (rc) {
+        ds_recording_free(&rec);
+        return rc;
+    }
+    if (a.o.outdir && write_outputs(&a, &rec, &an, &err))
+        rc = cli_fail("analyze", &err);
+    if (!rc && a.o.json) {
+        char *text = analysis_json(&rec, &an);
+        if (text)
+            printf("%s\n", text);
+        rc = text ? 0 : 1;
+        free(text);
+    } else if (!rc) {
+        print_text(&a, &rec, &an);
+    }
+    ds_analysis_free(&an);
+    ds_recording_free(&rec);
+    return rc;
+}
+
+const ds_command ds_command_analyze = {
+    "analyze", "envelope analysis of a recording (CSV, .mat, run directory): fault lines", run,
+    help};

@@ -1,0 +1,120 @@
+/* test_cwru.c — the real recordings of the Case Western Reserve University
+ * bearing data centre (DS_DATA_DIR/cwru, README there): the reader finds
+ * the drive-end channel, its speed and rate; the envelope analysis finds the
+ * outer-race fault of record 130 at BPFO and the inner-race fault of record
+ * 105 at BPFI (published orders 3.5848 and 5.4152 of the shaft speed, to
+ * 0.5 %), and no race fault in the baseline 97.  A missing data directory is
+ * a failure, not a skip. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "check.h"
+#include "dentsim/params.h"
+#include "dentsim/recording.h"
+#include "dentsim/signal.h"
+
+#define BPFO_ORDER 3.5848
+#define BPFI_ORDER 5.4152
+
+typedef struct record {
+    const char *file;
+    long samples;   /* README */
+    double fs;      /* Hz, README */
+    double rpm;     /* README */
+    int fault;      /* expected strongest family and verdict, -1: none */
+    double order;   /* published order of that family */
+} record;
+
+static const record records[] = {
+    {"12k_Drive_End_OR007_at6_0_130.mat", 121991, 12000.0, 1796.0, DS_FAULT_BPFO, BPFO_ORDER},
+    {"12k_Drive_End_IR007_0_105.mat", 121265, 12000.0, 1797.0, DS_FAULT_BPFI, BPFI_ORDER},
+    {"normal_0_97.mat", 243938, 48000.0, 1796.0, -1, 0.0},
+};
+
+/* Frequencies of the default 6205 at the recording's speed. */
+static void frequencies(ds_frequencies *f, double speed)
+{
+    ds_config cfg;
+    ds_config_default(&cfg);
+    cfg.operation.speed = speed;
+    ds_geometry g;
+    ds_geometry_init(&g, &cfg);
+    ds_frequencies_compute(f, &g);
+}
+
+static void check_record(const char *dir, const record *r)
+{
+    char path[1024], name[256];
+    snprintf(path, sizeof path, "%s/%s", dir, r->file);
+    ds_recording rec;
+    ds_error err;
+    snprintf(name, sizeof name, "%s reads", r->file);
+    if (!check_int(name, ds_recording_read(&rec, path, NULL, &err), DS_OK)) {
+        printf("      %s\n", err.message);
+        return;
+    }
+    snprintf(name, sizeof name, "%s: its sample count is the README's", r->file);
+    check_int(name, (long)rec.n, r->samples);
+    snprintf(name, sizeof name, "%s: the sample rate follows the file name", r->file);
+    check_rel(name, rec.fs, r->fs, 0.0);
+    snprintf(name, sizeof name, "%s: the speed comes from XNNNRPM", r->file);
+    check_rel(name, rec.shaft_speed * 60.0 / (2 * 3.14159265358979323846), r->rpm, 1e-12);
+    snprintf(name, sizeof name, "%s: the drive-end channel is read", r->file);
+    check_contains(name, rec.name, "_DE_time");
+
+    ds_frequencies f;
+    frequencies(&f, rec.shaft_speed);
+    ds_analysis a;
+    snprintf(name, sizeof name, "%s: the analysis succeeds", r->file);
+    if (!check_int(name, ds_analysis_run(&a, rec.x, rec.n, rec.fs, &f, NULL, &err), DS_OK)) {
+        printf("      %s\n", err.message);
+        ds_recording_free(&rec);
+        return;
+    }
+    printf("      band %g-%g Hz (level %g, K %.3f), verdict %s, strongest %s\n", a.band_lo_hz,
+           a.band_hi_hz, a.band_level, a.band_kurtosis, ds_fault_family_key(a.faults.verdict),
+           ds_fault_family_key(a.faults.strongest));
+    if (r->fault >= 0) {
+        const ds_fault_line *L = &a.faults.family[r->fault].harmonic[0];
+        snprintf(name, sizeof name, "%s: the strongest fault line is %s", r->file,
+                 ds_fault_family_key(r->fault));
+        check_int(name, a.faults.strongest, r->fault);
+        snprintf(name, sizeof name, "%s: it lies within 0.5 %% of %.4f x shaft", r->file,
+                 r->order);
+        check_rel(name, L->hz, r->order * rec.shaft_speed / (2 * 3.14159265358979323846), 0.005);
+        snprintf(name, sizeof name, "%s: its fundamental is >= 4x the local median", r->file);
+        check_true(name, L->ratio >= 4.0);
+    }
+    snprintf(name, sizeof name, "%s: the verdict is %s", r->file, ds_fault_family_key(r->fault));
+    check_int(name, a.faults.verdict, r->fault);
+    ds_analysis_free(&a);
+    ds_recording_free(&rec);
+}
+
+int main(void)
+{
+    const char *dir = DS_DATA_DIR "/cwru";
+    struct stat sb;
+    if (!check_true("the CWRU data directory " DS_DATA_DIR "/cwru exists",
+                    stat(dir, &sb) == 0 && S_ISDIR(sb.st_mode)))
+        return check_summary();
+    for (size_t i = 0; i < sizeof records / sizeof records[0]; i++)
+        check_record(dir, &records[i]);
+
+    /* The fan-end channel and a missing channel. */
+    char path[1024];
+    snprintf(path, sizeof path, "%s/normal_0_97.mat", dir);
+    ds_recording rec;
+    ds_error err;
+    ds_recording_options fe = {NULL, "FE", 0.0};
+    check_int("--channel FE reads X097_FE_time", ds_recording_read(&rec, path, &fe, &err), DS_OK);
+    check_contains("  its name", rec.name, "X097_FE_time");
+    ds_recording_free(&rec);
+    ds_recording_options ba = {NULL, "BA", 0.0};
+    check_int("the baseline has no BA channel", ds_recording_read(&rec, path, &ba, &err),
+              DS_ERR_INPUT);
+    check_contains("  the error names the channel", err.message, "XNNN_BA_time");
+    return check_summary();
+}

@@ -1,0 +1,177 @@
+/* test_envelope_spectrum.c — squared-envelope spectrum, fast kurtogram and
+ * fault lines against signals with known envelopes:
+ *  - an amplitude-modulated carrier, whose squared envelope
+ *    (1 + m cos w t)^2 - mean = 2m cos w t + (m^2/2) cos 2w t is exact;
+ *  - a train of decaying 3 kHz resonance bursts (5 % damping) repeating at
+ *    107 Hz in Gaussian noise, fs 12 kHz: its envelope lines are 107 Hz and
+ *    harmonics, and its impulsive band holds 3 kHz. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+
+#include "check.h"
+#include "dentsim/signal.h"
+
+static const double PI = 3.14159265358979323846;
+
+#define FS 12000.0
+#define DUR 4.0 /* s: 0.25 Hz bins */
+#define RATE 107.0
+#define F_RES 3000.0
+#define ZETA 0.05
+
+static double amp_at(const ds_spectrum *s, double f)
+{
+    return s->amplitude[(size_t)lround(f / s->df)];
+}
+
+static void test_am(void)
+{
+    enum { N = 48000 };
+    const double fc = 2000.0, fm = 50.0, m = 0.4;
+    double *x = malloc(N * sizeof *x);
+    for (int k = 0; k < N; k++) {
+        double t = k / FS;
+        x[k] = (1.0 + m * cos(2 * PI * fm * t)) * cos(2 * PI * fc * t);
+    }
+    ds_spectrum s;
+    ds_error err;
+    check_int("envelope of an AM carrier succeeds",
+              ds_envelope_spectrum(&s, x, N, FS, 1800.0, 2200.0, &err), DS_OK);
+    check_rel("AM: the modulation line has amplitude 2m", amp_at(&s, fm), 2 * m, 0.005);
+    check_rel("AM: its second harmonic has amplitude m^2/2", amp_at(&s, 2 * fm), m * m / 2,
+              0.005);
+    check_true("AM: the mean is removed (DC < 1e-9)", fabs(s.amplitude[0]) < 1e-9);
+    check_true("AM: nothing at 3 fm (< 1e-6)", amp_at(&s, 3 * fm) < 1e-6);
+    ds_spectrum_free(&s);
+    check_int("a band above fs/2 is refused",
+              ds_envelope_spectrum(&s, x, N, FS, 1000.0, 7000.0, &err), DS_ERR_INPUT);
+    check_contains("the refusal gives the accepted range", err.message, "fs/2 = 6000 Hz");
+    free(x);
+}
+
+/* Bursts x(t) = sum_k e^{-zeta w (t - t_k)} sin(w_d (t - t_k)), t_k = k/RATE,
+ * plus noise of standard deviation `noise` and a steady tone (e.g. 2.0 at
+ * 500 Hz, twice the bursts' peak), so that the whole band is not impulsive and the kurtogram has to
+ * find the resonance. */
+static double *bursts(size_t n, double noise, double tone, unsigned long seed)
+{
+    double *x = malloc(n * sizeof *x);
+    const double w = 2 * PI * F_RES, wd = w * sqrt(1 - ZETA * ZETA), sig = ZETA * w;
+    gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(r, seed);
+    for (size_t k = 0; k < n; k++) {
+        double t = (double)k / FS, tk = floor(t * RATE) / RATE, v = 0.0;
+        for (int back = 0; back < 3; back++, tk -= 1.0 / RATE) /* tails of earlier bursts */
+            if (tk >= 0)
+                v += exp(-sig * (t - tk)) * sin(wd * (t - tk));
+        x[k] = v + gsl_ran_gaussian(r, noise) + tone * sin(2 * PI * 500.0 * t);
+    }
+    gsl_rng_free(r);
+    return x;
+}
+
+/* True if bin of f (+-1) is a local maximum standing 10x above the median
+ * within +-10 % of f. */
+static bool is_line(const ds_spectrum *s, double f, double *hz)
+{
+    size_t j = ds_spectrum_peak(s, f - s->df, f + s->df);
+    *hz = (double)j * s->df;
+    size_t lo = (size_t)(0.9 * f / s->df), hi = (size_t)(1.1 * f / s->df), below = 0;
+    for (size_t i = lo; i <= hi; i++)
+        if (s->amplitude[i] * 10.0 < s->amplitude[j])
+            below++;
+    return 2 * below > hi - lo + 1; /* the median of the neighbourhood is 10x below */
+}
+
+static void test_bursts(void)
+{
+    size_t n = (size_t)(FS * DUR);
+    double *x = bursts(n, 0.2, 2.0, 7);
+    ds_error err;
+    ds_kurtogram kg;
+    check_int("kurtogram of the burst train succeeds",
+              ds_kurtogram_compute(&kg, x, n, FS, NULL, &err), DS_OK);
+    printf("      kurtogram: level %g band %g-%g Hz, K = %g\n", kg.best_level, kg.best_lo_hz,
+           kg.best_hi_hz, kg.best_kurtosis);
+    check_true("the kurtogram's band holds the 3 kHz resonance",
+               kg.best_lo_hz <= F_RES && F_RES <= kg.best_hi_hz);
+    check_true("the chosen band is impulsive (spectral kurtosis > 1)", kg.best_kurtosis > 1.0);
+    check_true("the band is narrower than the whole spectrum (level >= 1)", kg.best_level >= 1.0);
+    check_int("six levels by default: 12 rows (1/3-binary)", kg.rows, 12);
+    ds_kurtogram_free(&kg);
+
+    /* Without noise or tone |c|^2 = e^{-2 sigma t} repeated every T = 1/RATE:
+     * <|c|^2> = (1 - e^{-2sT})/(2sT), <|c|^4> = (1 - e^{-4sT})/(4sT), so
+     * K = sT (1 - e^{-4sT}) / (1 - e^{-2sT})^2 - 2 (sT = 8.81: K = 6.81). */
+    double *clean = bursts(n, 0.0, 0.0, 1);
+    double sT = ZETA * 2 * PI * F_RES / RATE, K0, q = 1 - exp(-2 * sT);
+    double want = sT * (1 - exp(-4 * sT)) / (q * q) - 2.0;
+    check_int("band kurtosis of clean bursts succeeds",
+              ds_band_kurtosis(clean, n, FS, 100.0, 5900.0, &K0, &err), DS_OK);
+    check_rel("clean bursts have the spectral kurtosis of a decaying exponential", K0, want, 0.1);
+    free(clean);
+
+    ds_kurtogram_options wide = {6, 400.0};
+    check_int("kurtogram with bands at least 400 Hz wide succeeds",
+              ds_kurtogram_compute(&kg, x, n, FS, &wide, &err), DS_OK);
+    check_true("the wide band holds 3 kHz", kg.best_lo_hz <= F_RES && F_RES <= kg.best_hi_hz);
+    check_true("the wide band is at least 400 Hz", kg.best_hi_hz - kg.best_lo_hz >= 400.0);
+
+    ds_spectrum s;
+    check_int("envelope spectrum over the band succeeds",
+              ds_envelope_spectrum(&s, x, n, FS, kg.best_lo_hz, kg.best_hi_hz, &err), DS_OK);
+    size_t j = ds_spectrum_peak(&s, 5.0, FS / 2);
+    check_abs("the strongest envelope line is the repetition rate (one bin)", (double)j * s.df,
+              RATE, s.df);
+    double hz;
+    check_true("2x the rate is an envelope line", is_line(&s, 2 * RATE, &hz));
+    check_abs("  at 214 Hz (one bin)", hz, 2 * RATE, s.df);
+    check_true("3x the rate is an envelope line", is_line(&s, 3 * RATE, &hz));
+    check_abs("  at 321 Hz (one bin)", hz, 3 * RATE, s.df);
+
+    /* As an outer-race fault: BPFO = 107 Hz, the other families elsewhere. */
+    ds_frequencies f = {107.0 / 3.5848, 107.0 / 9.0, 107.0, 107.0 * 5.4152 / 3.5848,
+                        107.0 * 2.357 / 3.5848};
+    ds_fault_report rep;
+    check_int("fault lines are found", ds_fault_lines_find(&rep, &s, &f, NULL, &err), DS_OK);
+    check_int("the verdict is the outer race (BPFO)", rep.verdict, DS_FAULT_BPFO);
+    check_int("the strongest fundamental is BPFO", rep.strongest, DS_FAULT_BPFO);
+    check_abs("the BPFO line is at 107 Hz (one bin)", rep.family[DS_FAULT_BPFO].harmonic[0].hz,
+              107.0, s.df);
+    check_true("BPFI does not stand out", !rep.family[DS_FAULT_BPFI].stands_out);
+    ds_spectrum_free(&s);
+    ds_kurtogram_free(&kg);
+    free(x);
+
+    /* Noise alone: nothing stands out. */
+    double *w = malloc(n * sizeof *w);
+    gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(r, 99);
+    for (size_t k = 0; k < n; k++)
+        w[k] = gsl_ran_gaussian(r, 1.0);
+    gsl_rng_free(r);
+    double K;
+    check_int("band kurtosis of noise succeeds", ds_band_kurtosis(w, n, FS, 2000, 4000, &K, &err),
+              DS_OK);
+    /* The complex envelope of Gaussian noise is circular Gaussian: K = 0,
+     * with sampling error ~ sqrt(4 / samples) for ~4000 samples. */
+    check_abs("Gaussian noise has spectral kurtosis 0", K, 0.0, 0.15);
+    check_int("envelope of noise succeeds", ds_envelope_spectrum(&s, w, n, FS, 2000, 4000, &err),
+              DS_OK);
+    check_int("fault lines of noise are found", ds_fault_lines_find(&rep, &s, &f, NULL, &err),
+              DS_OK);
+    check_int("noise gives the verdict none", rep.verdict, -1);
+    ds_spectrum_free(&s);
+    free(w);
+}
+
+int main(void)
+{
+    test_am();
+    test_bursts();
+    return check_summary();
+}
