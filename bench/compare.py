@@ -130,10 +130,12 @@ def main(argv):
                      % (name, wps, ref_wps, scaled, ref_wps / wps))
         return wps
 
-    wps_free = timing_row("best of %d, any core" % sum(r["label"] == "free" for r in runs),
-                          free) if free else None
-    wps_pin = timing_row("best of %d, taskset -c 0" % sum(r["label"] == "pinned" for r in runs),
-                         pin) if pin else None
+    if free:
+        timing_row("best of %d, any core" % sum(r["label"] == "free" for r in runs),
+                   free)
+    if pin:
+        timing_row("best of %d, taskset -c 0" % sum(r["label"] == "pinned" for r in runs),
+                   pin)
     s = main_run["summary"]
     lines.append("| whole process (external clock, incl. start-up and writing files), "
                  "per simulated second | %.4g s | | |" % (main_run["external"] / integrated(s)))

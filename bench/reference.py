@@ -249,8 +249,7 @@ def simulate(p):
 
     n_samples = int(round(p["duration"] * p["fs"]))
     t_samp = p["settle"] + np.arange(n_samples) / p["fs"]
-    t_end = p["settle"] + (n_samples - 1) / p["fs"] if n_samples else p["settle"]
-    t_end = max(t_end, p["settle"] + p["duration"])
+    t_end = p["settle"] + p["duration"]           # every sample lies in [settle, t_end)
 
     # segments: (t0, t1, max_step)
     cap = mdl.t_feature / p["cap_divisor"]

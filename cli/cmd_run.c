@@ -19,7 +19,7 @@ static void run_help(FILE *out)
             "                integrator counters, samples, sample_rate, wall_seconds\n"
             "An existing run in DIR is kept unless --force.  On error nothing is written\n"
             "(exit 2: bad input; exit 1: the simulation failed).\n"
-            "--stepper chooses the GSL stepper (rk8pd default; rkck, rkf45, rk4, rk2).\n");
+            "--stepper chooses the GSL stepper (rkck default; rk8pd, rkf45, rk4, rk2).\n");
 }
 
 static int run_main(int argc, char **argv)

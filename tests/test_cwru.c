@@ -44,6 +44,38 @@ static void frequencies(ds_frequencies *f, double speed)
     ds_frequencies_compute(f, &g);
 }
 
+/* Envelope analysis of rec with the kurtogram's band (opt NULL) or a given one. */
+static void check_analysis(const record *r, const ds_recording *rec, const ds_analysis_options *opt)
+{
+    char name[256], what[128];
+    snprintf(what, sizeof what, "%s (%s band)", r->file, opt ? "2-5 kHz" : "kurtogram");
+    ds_error err;
+    ds_frequencies f;
+    frequencies(&f, rec->shaft_speed);
+    ds_analysis a;
+    snprintf(name, sizeof name, "%s: the analysis succeeds", what);
+    if (!check_int(name, ds_analysis_run(&a, rec->x, rec->n, rec->fs, &f, opt, &err), DS_OK)) {
+        printf("      %s\n", err.message);
+        return;
+    }
+    printf("      band %g-%g Hz (level %g, K %.3f), verdict %s, strongest %s\n", a.band_lo_hz,
+           a.band_hi_hz, a.band_level, a.band_kurtosis, ds_fault_family_key(a.faults.verdict),
+           ds_fault_family_key(a.faults.strongest));
+    if (r->fault >= 0) {
+        const ds_fault_line *L = &a.faults.family[r->fault].harmonic[0];
+        snprintf(name, sizeof name, "%s: the strongest fault line is %s", what,
+                 ds_fault_family_key(r->fault));
+        check_int(name, a.faults.strongest, r->fault);
+        snprintf(name, sizeof name, "%s: it lies within 0.5 %% of %.4f x shaft", what, r->order);
+        check_rel(name, L->hz, r->order * rec->shaft_speed / (2 * 3.14159265358979323846), 0.005);
+        snprintf(name, sizeof name, "%s: its fundamental is >= 4x the local median", what);
+        check_true(name, L->ratio >= 4.0);
+    }
+    snprintf(name, sizeof name, "%s: the verdict is %s", what, ds_fault_family_key(r->fault));
+    check_int(name, a.faults.verdict, r->fault);
+    ds_analysis_free(&a);
+}
+
 static void check_record(const char *dir, const record *r)
 {
     char path[1024], name[256];
@@ -64,32 +96,10 @@ static void check_record(const char *dir, const record *r)
     snprintf(name, sizeof name, "%s: the drive-end channel is read", r->file);
     check_contains(name, rec.name, "_DE_time");
 
-    ds_frequencies f;
-    frequencies(&f, rec.shaft_speed);
-    ds_analysis a;
-    snprintf(name, sizeof name, "%s: the analysis succeeds", r->file);
-    if (!check_int(name, ds_analysis_run(&a, rec.x, rec.n, rec.fs, &f, NULL, &err), DS_OK)) {
-        printf("      %s\n", err.message);
-        ds_recording_free(&rec);
-        return;
-    }
-    printf("      band %g-%g Hz (level %g, K %.3f), verdict %s, strongest %s\n", a.band_lo_hz,
-           a.band_hi_hz, a.band_level, a.band_kurtosis, ds_fault_family_key(a.faults.verdict),
-           ds_fault_family_key(a.faults.strongest));
-    if (r->fault >= 0) {
-        const ds_fault_line *L = &a.faults.family[r->fault].harmonic[0];
-        snprintf(name, sizeof name, "%s: the strongest fault line is %s", r->file,
-                 ds_fault_family_key(r->fault));
-        check_int(name, a.faults.strongest, r->fault);
-        snprintf(name, sizeof name, "%s: it lies within 0.5 %% of %.4f x shaft", r->file,
-                 r->order);
-        check_rel(name, L->hz, r->order * rec.shaft_speed / (2 * 3.14159265358979323846), 0.005);
-        snprintf(name, sizeof name, "%s: its fundamental is >= 4x the local median", r->file);
-        check_true(name, L->ratio >= 4.0);
-    }
-    snprintf(name, sizeof name, "%s: the verdict is %s", r->file, ds_fault_family_key(r->fault));
-    check_int(name, a.faults.verdict, r->fault);
-    ds_analysis_free(&a);
+    /* The README's band: what was seen in these files with 2-5 kHz. */
+    const ds_analysis_options readme = {2000.0, 5000.0, 0, 0.0, 0};
+    check_analysis(r, &rec, NULL);
+    check_analysis(r, &rec, &readme);
     ds_recording_free(&rec);
 }
 

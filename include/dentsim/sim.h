@@ -1,8 +1,8 @@
 /* dentsim/sim.h — time integration of a model (MODEL.md §8).
  *
  * The state y = [q, v] of a model (model.h) is integrated with a GSL
- * embedded Runge–Kutta stepper (gsl_odeiv2; rk8pd, Prince & Dormand 1981,
- * by default — chosen by measurement, see docs/model.md) under the scaled
+ * embedded Runge–Kutta stepper (gsl_odeiv2; Cash–Karp 4(5), ACM TOMS 16
+ * (1990) 201, by default — chosen by measurement, bench/steppers.sh) under the scaled
  * error control
  *   |err_i| <= atol s_i + rtol |y_i|,   s_i = 1 (positions), omega_i (velocities)
  * from the static equilibrium of the healthy bearing at rest, through the
@@ -42,7 +42,7 @@ typedef struct ds_sim_request {
     double sample_rate;   /* Hz: the rate samples are delivered at */
     double rtol;          /* 1 */
     double atol;          /* m */
-    const char *stepper;  /* GSL stepper name (rk8pd, rkck, rkf45, rk4, rk2); NULL: rk8pd */
+    const char *stepper;  /* GSL stepper name (rk8pd, rkck, rkf45, rk4, rk2); NULL: rkck */
     const double *initial;/* 2·dofs state at t = 0; NULL: the static equilibrium */
     bool want_ball_forces;
     ds_sample_fn sample;

@@ -15,6 +15,9 @@ typedef struct ds_run_sink {
     ds_outfile summary;     /* summary.json */
     ds_moments moments[DS_MAX_OUTPUTS];
     double max_ball_force;  /* N */
+    int capture_column;     /* column copied into capture (options.capture) */
+    double *capture;        /* captured samples, owned until handed over; NULL: none */
+    long capture_n, capture_cap; /* samples held, allocated */
 } ds_run_sink;
 
 /* Format x with 9 significant digits into buf (>= 24 bytes, no NUL

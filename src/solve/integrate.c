@@ -31,10 +31,15 @@ static int sim_rhs(double t, const double y[], double dydt[], void *params)
 
 static const gsl_odeiv2_step_type *sim_stepper(const char *name)
 {
-    if (!name || !strcmp(name, "rk8pd"))
-        return gsl_odeiv2_step_rk8pd;
-    if (!strcmp(name, "rkck"))
+    /* Default: Cash–Karp 4(5), chosen by measurement (bench/steppers.sh):
+     * steps are bounded by the output rate and the defect cap, not by the
+     * error estimate, so the cheapest adequate stepper wins: 6 evaluations
+     * a step against rk8pd's 13, with RMS/peak/kurtosis within 2e-6 of a
+     * rtol 1e-11 reference. */
+    if (!name || !strcmp(name, "rkck"))
         return gsl_odeiv2_step_rkck;
+    if (!strcmp(name, "rk8pd"))
+        return gsl_odeiv2_step_rk8pd;
     if (!strcmp(name, "rkf45"))
         return gsl_odeiv2_step_rkf45;
     if (!strcmp(name, "rk4"))

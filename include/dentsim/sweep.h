@@ -1,0 +1,179 @@
+/* dentsim/sweep.h — parameter sweeps: a grid of cases run in parallel threads,
+ * resumable, with one results table and trend plots.
+ *
+ * Grid.  Each axis is one configuration key ("dent.depth", "dent2.diameter",
+ * "operation.speed") with a list of values, given as
+ *   start:stop:count        count values linearly spaced from start to stop
+ *   start:stop:count:log    logarithmically spaced (start, stop > 0)
+ *   a,b,c                   a list (words such as "outer,inner" for choices)
+ * each number with the key's units ("1um:20um:5", "1200rpm,1800rpm"); a bare
+ * number is SI.  Integer keys round range values to whole numbers.  The grid
+ * is the cartesian product of its axes; case c (0-based) has index
+ * i_k on axis k with the first axis varying slowest:
+ *   c = ((i_0 n_1 + i_1) n_2 + i_2) ...
+ * A case's configuration is the base configuration with "key=value" applied
+ * per axis (value as SI text "%.17g" or the word), then validated.
+ *
+ * Directory DIR of a sweep:
+ *   sweep.json        the grid (keys, values) and the base configuration; a
+ *                     later run with a different grid or base is refused
+ *   cases/NNNN/       summary.json of case NNNN (signal.csv with
+ *                     keep_signals) and row.csv, its results row, written
+ *                     atomically last: a case is done iff row.csv exists
+ *   results.csv       header, then the rows of the done cases in case order
+ *                     (rebuilt from the rows under a temporary name and
+ *                     renamed, fsync'd, after every finished case: never torn,
+ *                     never a duplicated row)
+ *   trend_<metric>_vs_<key>.png/.svg   when all cases are done and plots on
+ * Columns of results.csv: case, one per axis (SI value or word, named by the
+ * key), then the metrics of ds_sweep_metrics in order: rms, peak, p2p,
+ * crest, kurtosis (of ax), max_ball_force, fault_amplitude, wall_seconds.
+ * Numbers are written with 17 significant digits (exact round trip).
+ *
+ * Threads.  Each worker builds its own ds_config copy per case; the only
+ * shared mutable state is the case queue, the table of finished rows and the
+ * results writer, all under one mutex.  Metrics do not depend on the number
+ * of threads (except wall_seconds).
+ */
+#ifndef DENTSIM_SWEEP_H
+#define DENTSIM_SWEEP_H
+
+#include <signal.h>
+#include <stdbool.h>
+
+#include "dentsim/config.h"
+#include "dentsim/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define DS_SWEEP_MAX_AXES 8
+#define DS_SWEEP_MAX_VALUES 10000 /* values of one axis */
+#define DS_SWEEP_MAX_CASES 1000000L
+#define DS_SWEEP_KEY_MAX 64
+#define DS_SWEEP_TEXT_MAX 48
+
+typedef struct ds_sweep_axis {
+    char key[DS_SWEEP_KEY_MAX]; /* "section.key" as given ("dent2.depth") */
+    bool numeric;               /* values are numbers (else words: choices, on/off) */
+    char unit[16];              /* SI unit of the values ("m"), "" if none */
+    int n;                      /* number of values, >= 1 */
+    double *values;             /* n values, SI; NaN for words; owned */
+    char (*texts)[DS_SWEEP_TEXT_MAX]; /* n values as set: "%.17g" SI or the word; owned */
+} ds_sweep_axis;
+
+typedef struct ds_sweep_grid {
+    int n_axes;                          /* 0..DS_SWEEP_MAX_AXES */
+    ds_sweep_axis axes[DS_SWEEP_MAX_AXES];
+    long n_cases;                        /* product of the axes' n (1 with no axis) */
+} ds_sweep_grid;
+
+/* Metrics of one case (the columns of results.csv after the varied values). */
+typedef struct ds_sweep_metrics {
+    double rms;             /* rms of ax, m/s^2 */
+    double peak;            /* largest |ax|, m/s^2 */
+    double p2p;             /* max - min of ax, m/s^2 */
+    double crest;           /* peak / rms, 1 */
+    double kurtosis;        /* m4/m2^2 of ax, 1 */
+    double max_ball_force;  /* largest Q_j over the record, N */
+    double fault_amplitude; /* squared-envelope spectrum amplitude of ax at the
+                               dent's fault frequency (BPFO outer / healthy, BPFI
+                               inner; band chosen by the kurtogram), (m/s^2)^2 */
+    double wall_seconds;    /* the case's run time, s */
+} ds_sweep_metrics;
+
+#define DS_SWEEP_N_METRICS 8
+/* Column names of the metrics, in struct order. */
+extern const char *const ds_sweep_metric_names[DS_SWEEP_N_METRICS];
+
+/* ---- grid ------------------------------------------------------------------ */
+
+/* Empty grid (one case: the base configuration). */
+void ds_sweep_grid_init(ds_sweep_grid *g);
+/* Release the axes' arrays; the grid is empty afterwards. NULL is a no-op. */
+void ds_sweep_grid_free(ds_sweep_grid *g);
+
+/* Parse "KEY=SPEC" (see the header) into ax, checking every value against
+ * the key's bounds.  On success ax owns its arrays (ds_sweep_axis_free); on
+ * failure ax is empty and err says which part of the spec is wrong and what
+ * is accepted (DS_ERR_INPUT). */
+int ds_sweep_axis_parse(ds_sweep_axis *ax, const char *vary, ds_error *err);
+void ds_sweep_axis_free(ds_sweep_axis *ax);
+
+/* Parse "KEY=SPEC" and append it as the grid's last (fastest) axis.  A key
+ * given twice, too many axes or too many cases is DS_ERR_INPUT. */
+int ds_sweep_grid_add(ds_sweep_grid *g, const char *vary, ds_error *err);
+
+/* Index on each axis of case c (0 <= c < n_cases), first axis slowest. */
+void ds_sweep_grid_index(const ds_sweep_grid *g, long c, int idx[DS_SWEEP_MAX_AXES]);
+
+/* Configuration of case c: base with the case's values set, validated.
+ * DS_ERR_INPUT (naming the case and its values) if the combination is
+ * invalid (e.g. a shoulder inside the dent). */
+int ds_sweep_case_config(const ds_sweep_grid *g, const ds_config *base, long c, ds_config *out,
+                         ds_error *err);
+
+/* ---- one case -------------------------------------------------------------- */
+
+/* Run cfg into dir (created; summary.json, signal.csv if keep_signal; an
+ * earlier partial case there is replaced) and compute its metrics from the
+ * in-memory ax channel.  stop may be NULL; a stop request gives
+ * DS_ERR_INTERRUPTED.  Thread-safe. */
+int ds_sweep_case_run(const ds_config *cfg, const char *dir, bool keep_signal,
+                      const volatile sig_atomic_t *stop, ds_sweep_metrics *m, ds_error *err);
+
+/* ---- the whole sweep --------------------------------------------------------- */
+
+/* Called under the sweep's mutex after each finished case. */
+typedef void (*ds_sweep_progress_fn)(void *ctx, long done, long total, long computed,
+                                     double elapsed_s);
+
+typedef struct ds_sweep_options {
+    const char *outdir;     /* DIR */
+    int threads;            /* worker threads, >= 1 */
+    bool keep_signals;      /* keep each case's signal.csv */
+    bool plots;             /* trend plots when every case is done */
+    const volatile sig_atomic_t *stop; /* may be NULL: set (e.g. by SIGINT) to stop */
+    ds_sweep_progress_fn progress;     /* may be NULL */
+    void *progress_ctx;
+} ds_sweep_options;
+
+typedef struct ds_sweep_report {
+    long total;        /* cases in the grid */
+    long done_before;  /* cases found done in DIR at the start */
+    long computed;     /* cases computed by this call */
+    long remaining;    /* cases not done at the end */
+    double wall_seconds; /* whole call, s */
+} ds_sweep_report;
+
+/* Run every case of g not yet done in o->outdir on o->threads threads and
+ * keep results.csv current (see the header).  base is the configuration
+ * the grid varies (borrowed, read-only).  Returns DS_OK when every case is
+ * done; DS_ERR_INPUT if DIR holds a different sweep or a case's
+ * configuration is invalid (nothing run); DS_ERR_INTERRUPTED if *o->stop
+ * was set (finished cases kept, results.csv written); the first case
+ * failure's status otherwise (no new cases are started after it). */
+int ds_sweep_run(const ds_sweep_grid *g, const ds_config *base, const ds_sweep_options *o,
+                 ds_sweep_report *rep, ds_error *err);
+
+/* Trend plots DIR/trend_<metric>_vs_<key>.png/.svg for every metric except
+ * wall_seconds against every numeric axis; with two or more axes, one line
+ * per value of another axis (the first other one; further axes fixed at
+ * their first value).  metrics: n_cases rows in case order. */
+int ds_sweep_plot_trends(const char *dir, const ds_sweep_grid *g,
+                         const ds_sweep_metrics *metrics, ds_error *err);
+
+/* ---- internal pieces shared by src/sweep (exposed for tests) ------------------- */
+
+/* The results row of case c (no newline) into buf (size n). */
+void ds_sweep_format_row(char *buf, size_t n, const ds_sweep_grid *g, long c,
+                         const ds_sweep_metrics *m);
+/* Parse the metrics back from a row written by ds_sweep_format_row; returns
+ * DS_OK or DS_ERR_INPUT if the row is malformed (wrong case or field count). */
+int ds_sweep_parse_row(const char *row, const ds_sweep_grid *g, long c, ds_sweep_metrics *m);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,60 @@
+#!/bin/bash
+# test_cli_run.sh — `dentsim run` end to end: the files it writes, their
+# agreement with each other (statistics recomputed from signal.csv), the
+# refusal to overwrite, and bad input leaving nothing behind.
+. "$DS_SOURCE_DIR/tests/lib.sh"
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+
+"$DENTSIM" run -o "$T/a" --set simulation.duration=0.1 --set output.forces=on >/dev/null 2>&1
+[ -f "$T/a/signal.csv" ] && [ -f "$T/a/summary.json" ] && [ -f "$T/a/forces.csv" ] \
+  && ok "run writes signal.csv, forces.csv and summary.json" || fail "run outputs missing"
+rows=$(($(wc -l < "$T/a/signal.csv") - 1))
+[ "$rows" -eq 4800 ] && ok "0.1 s at 48 kHz gives 4800 rows" || fail "rows: $rows, want 4800"
+[ "$(head -1 "$T/a/signal.csv")" = "t,x,y,ax,ay" ] && ok "signal.csv header is t,x,y,ax,ay" || fail "header $(head -1 "$T/a/signal.csv")"
+[ "$(head -1 "$T/a/forces.csv" | tr ',' '\n' | wc -l)" -eq 10 ] && ok "forces.csv has t and 9 ball columns" || fail "forces columns"
+ls "$T/a" | grep -q tmp && fail "temporary files left in the output" || ok "no temporary files left"
+
+# Statistics and sampling recomputed independently with numpy from the CSV.
+"$PYTHON" - "$T/a" <<'PY' && ok "summary statistics, sample times and max ball force agree with signal.csv/forces.csv" || fail "summary disagrees with the CSV"
+import json, sys, numpy as np
+d = sys.argv[1]
+s = json.load(open(d + "/summary.json"))
+x = np.loadtxt(d + "/signal.csv", delimiter=",", skiprows=1)
+q = np.loadtxt(d + "/forces.csv", delimiter=",", skiprows=1)
+ax = x[:, 3]
+m = ax.mean(); c = ax - m
+want = dict(mean=m, rms=np.sqrt((ax**2).mean()), peak=np.abs(ax).max(), p2p=ax.max()-ax.min(),
+            kurtosis=(c**4).mean()/(c**2).mean()**2, skewness=(c**3).mean()/(c**2).mean()**1.5)
+want["crest"] = want["peak"] / want["rms"]
+for k, v in want.items():
+    got = s["stats"]["ax"][k]
+    tol = 1e-6 * max(abs(v), want["rms"]) if k == "mean" else 1e-6 * abs(v)
+    assert abs(got - v) <= tol, (k, got, v)
+t = x[:, 0]; fs = s["sample_rate"]
+assert np.allclose(t, 0.05 + np.arange(len(t)) / fs, rtol=0, atol=1e-8), "sample times"
+assert abs(q[:, 1:].max() - s["max_ball_force"]) <= 1e-6 * s["max_ball_force"], "max force"
+assert s["samples"] == 4800 and s["integrator"]["method"] == "rkck"
+for k in ("shaft_hz", "ftf_hz", "bpfo_hz", "bpfi_hz", "bsf_hz"):
+    assert k in s["frequencies"]
+assert abs(s["frequencies"]["bpfo_hz"] / s["frequencies"]["shaft_hz"] - 3.5848) < 1e-4
+assert s["config"]["bearing"]["ball_diameter"] == 0.00794 and s["wall_seconds"] > 0
+PY
+
+# Refuses to overwrite, --force replaces.
+expect_fail "run refuses to overwrite an existing run" 2 "already holds a run" -- run -o "$T/a" --set simulation.duration=0.01
+"$DENTSIM" run -o "$T/a" --force --set simulation.duration=0.01 >/dev/null 2>&1
+rows=$(($(wc -l < "$T/a/signal.csv") - 1))
+[ "$rows" -eq 480 ] && ok "--force replaces the run" || fail "--force: rows $rows"
+
+# Bad input: exit 2 and nothing written.
+printf '[bearing]\nballs = 2\n' > "$T/bad.ini"
+expect_fail "run with a bad configuration file exits 2 naming file, line and range" 2 \
+  "bad.ini:2: bearing.balls = 2 is out of range: accepted 3 to 64" -- run "$T/bad.ini" -o "$T/b1"
+[ -e "$T/b1" ] && fail "bad file: output directory created" || ok "bad file: nothing written"
+expect_fail "run with a bad --set exits 2" 2 "dent.depth" -- run -o "$T/b2" --set dent.depth=-5um
+[ -e "$T/b2" ] && fail "bad --set: output directory created" || ok "bad --set: nothing written"
+expect_fail "run with an unknown key suggests the nearest" 2 "did you mean 'dent.depth'" -- run -o "$T/b3" --set dent.dpth=5um
+expect_fail "run with a shoulder inside the dent names both keys" 2 "dent.shoulder_location" -- run -o "$T/b4" --set dent.shoulder_location=0.1mm
+expect_fail "run with an unknown option exits 2" 2 "unknown option" -- run --frobnicate
+finish
