@@ -174,7 +174,7 @@ static void print_line(const char *label, const ds_fault_family *F)
     printf("%s\n", F->stands_out ? "  *" : "");
 }
 
-static void print_text(const analyze_args *a, const ds_recording *rec, const ds_analysis *an)
+static void print_text(const ds_recording *rec, const ds_analysis *an)
 {
     const ds_stats *s = &an->stats;
     printf("dentsim analyze — %s\n\n", rec->source);
@@ -198,7 +198,6 @@ static void print_text(const analyze_args *a, const ds_recording *rec, const ds_
     int v = an->faults.verdict;
     printf("\n  verdict: %s%s%s%s\n", ds_fault_family_label(v), v >= 0 ? " (" : "",
            v >= 0 ? ds_fault_family_key(v) : "", v >= 0 ? ")" : "");
-    (void)a;
 }
 
 /* The analysis JSON plus where it came from; caller frees. */
@@ -262,10 +261,12 @@ static int write_outputs(const analyze_args *a, const ds_recording *rec, const d
     if (!st) {
         char path[1100];
         snprintf(path, sizeof path, "%s/analysis.json", dir);
-        size_t len = strlen(text);
-        text = realloc(text, len + 2);
-        strcpy(text + len, "\n");
-        st = ds_outfile_write_text(path, text, err);
+        ds_outfile f;
+        st = ds_outfile_open(&f, path, err);
+        if (!st) {
+            fprintf(f.fp, "%s\n", text);
+            st = ds_outfile_commit(&f, err);
+        }
     }
     free(text);
     if (!st && !a->o.no_plots)
@@ -306,7 +307,7 @@ static int run(int argc, char **argv)
         rc = text ? 0 : 1;
         free(text);
     } else if (!rc) {
-        print_text(&a, &rec, &an);
+        print_text(&rec, &an);
     }
     ds_analysis_free(&an);
     ds_recording_free(&rec);

@@ -6,11 +6,18 @@
  *   forces.csv   t,Q0..Q{Z-1}                 (N), when output.forces = on
  *   summary.json the resolved configuration (SI), stiffness, characteristic
  *                frequencies, statistics of every acceleration channel,
- *                integrator counters, samples, sample_rate, wall_seconds
+ *                integrator counters, samples, sample_rate, wall_seconds,
+ *                and the envelope analysis of the output.channel signal
+ *   spectrum.csv, envelope.csv  amplitude and squared-envelope spectra of
+ *                the channel (f_hz, amplitude)
+ *   signal.mat   t, x, y, ax, ay (...), fs and the parameters, when output.mat = on
+ *   waveform, spectrum, envelope, force .png/.svg  when output.plots = on
  * Every file is written under a temporary name and renamed only when the
  * whole run has succeeded; on failure nothing new is left behind (a
- * directory the run created is removed again).  Memory stays flat: rows are
- * written as they are computed and statistics are streamed.
+ * directory the run created is removed again).  Rows are written as they
+ * are computed and statistics are streamed; the memory that grows with the
+ * duration is the analysed channel (8 bytes a sample, for its spectra) and,
+ * only with output.mat = on, every column (the MAT writer needs them whole).
  */
 #ifndef DENTSIM_RUN_H
 #define DENTSIM_RUN_H
@@ -55,6 +62,10 @@ typedef struct ds_run_result {
     ds_frequencies frequencies;
     double stiffness;               /* K, N/m^1.5 */
     double max_ball_force;          /* largest Q_j over the record, N */
+    double fault_hz;                /* the first dent's fault frequency (BPFO outer or
+                                       healthy, BPFI inner), Hz */
+    double fault_amplitude;         /* squared-envelope line there, (channel unit)^2 */
+    double envelope_band[2];        /* band of the envelope analysis, Hz */
     double wall_seconds;            /* whole run, s */
 } ds_run_result;
 

@@ -76,7 +76,7 @@ static int run_sample(void *ctx, long k, double t, const double *out, const doub
         return DS_ERR_IO;
     if (s->forces.fp && ds_csv_row(s->forces.fp, t, qb, s->balls) < 0)
         return DS_ERR_IO;
-    return DS_OK;
+    return ds_run_products_sample(s, t, out, qb);
 }
 
 static bool run_dir_has_run(const char *dir)
@@ -199,6 +199,7 @@ int ds_run_case(const ds_config *cfg, const ds_run_options *o, ds_run_result *re
     sink.balls = sink.model->sys.geo.balls;
     for (int i = 0; i < sink.n_outputs; i++)
         ds_moments_init(&sink.moments[i]);
+    ds_run_products_init(&sink, cfg);
     bool created = false;
     int st = DS_OK;
     if (o->capture)
@@ -211,12 +212,18 @@ int ds_run_case(const ds_config *cfg, const ds_run_options *o, ds_run_result *re
         st = run_simulate(&sink, cfg, o, res, err);
     if (st == DS_OK) {
         run_fill_result(res, &sink);
+        st = ds_run_products_analyse(&sink, cfg, res, err);
+    }
+    if (st == DS_OK) {
         res->wall_seconds = run_clock() - t0;
         if (o->outdir)
-            st = ds_run_write_summary(&sink.summary, o->outdir, cfg, res, err);
+            st = ds_run_write_summary(&sink.summary, o->outdir, cfg, res,
+                                      sink.have_analysis ? &sink.analysis : NULL, err);
     }
     if (st == DS_OK)
         st = run_commit(&sink, err);
+    if (st == DS_OK && o->outdir)
+        st = ds_run_products_write(&sink, o->outdir, cfg, res, err);
     if (st != DS_OK) {
         run_abort(&sink);
         if (created)
@@ -230,6 +237,7 @@ int ds_run_case(const ds_config *cfg, const ds_run_options *o, ds_run_result *re
     } else {
         free(sink.capture);
     }
+    ds_run_products_free(&sink);
     ds_model_free(sink.model);
     return st;
 }

@@ -30,7 +30,8 @@ static cJSON *summary_frequencies(const ds_frequencies *f)
     return o;
 }
 
-static cJSON *summary_build(const ds_config *cfg, const ds_run_result *res)
+static cJSON *summary_build(const ds_config *cfg, const ds_run_result *res,
+                            const ds_analysis *a)
 {
     cJSON *root = cJSON_CreateObject();
     char *cj = ds_config_to_json(cfg);
@@ -50,14 +51,28 @@ static cJSON *summary_build(const ds_config *cfg, const ds_run_result *res)
     cJSON_AddNumberToObject(in, "rhs_evaluations", (double)res->integrator.rhs_evaluations);
     cJSON_AddNumberToObject(root, "samples", (double)res->integrator.samples);
     cJSON_AddNumberToObject(root, "sample_rate", cfg->simulation.sample_rate);
+    cJSON_AddNumberToObject(root, "fault_hz", res->fault_hz);
+    cJSON_AddNumberToObject(root, "fault_amplitude", res->fault_amplitude);
+    if (a) {
+        char *aj = ds_analysis_to_json(a);
+        cJSON *ao = aj ? cJSON_Parse(aj) : NULL;
+        free(aj);
+        if (ao) {
+            cJSON_AddStringToObject(ao, "channel",
+                                    res->output_names[cfg->output.channel <= DS_CHANNEL_AY
+                                                          ? 2 + (int)cfg->output.channel
+                                                          : 2 + (int)cfg->output.channel]);
+            cJSON_AddItemToObject(root, "analysis", ao);
+        }
+    }
     cJSON_AddNumberToObject(root, "wall_seconds", res->wall_seconds);
     return root;
 }
 
 int ds_run_write_summary(ds_outfile *f, const char *dir, const ds_config *cfg,
-                         const ds_run_result *res, ds_error *err)
+                         const ds_run_result *res, const ds_analysis *a, ds_error *err)
 {
-    cJSON *root = summary_build(cfg, res);
+    cJSON *root = summary_build(cfg, res, a);
     char *text = cJSON_Print(root);
     cJSON_Delete(root);
     if (!text)

@@ -1,0 +1,168 @@
+/* cmd_sweep.c — `dentsim sweep`: a resumable grid of cases on N threads. */
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "dentsim/params.h"
+#include "dentsim/sweep.h"
+
+/* Set by SIGINT/SIGTERM; the only process-wide state, and the CLI's (a
+ * signal handler can reach nothing else). */
+static volatile sig_atomic_t sweep_stop_flag;
+
+static void sweep_on_signal(int sig)
+{
+    (void)sig;
+    sweep_stop_flag = 1;
+}
+
+static void sweep_help(FILE *out)
+{
+    fprintf(out,
+            "usage: dentsim sweep [CONFIG] --vary KEY=SPEC [--vary KEY=SPEC ...] [-j N]\n"
+            "                     [-o DIR] [--set section.key=value ...] [--keep-signals]\n"
+            "                     [--no-plots]\n\n"
+            "Run the cases of a grid of parameter values (CONFIG, or the embedded default,\n"
+            "with --set applied, is the base) in parallel, one independent simulation each.\n"
+            "SPEC is a range start:stop:count (linear), start:stop:count:log, or a list\n"
+            "a,b,c; numbers may carry the key's units (dent.depth=1um:20um:5,\n"
+            "operation.speed=1200rpm,1800rpm).  Several --vary make the cartesian product,\n"
+            "the first varying slowest.  -j N: threads (default: the number of cores).\n\n"
+            "DIR (default sweep/) receives:\n"
+            "  results.csv   case, the varied values (SI), rms, peak, p2p, crest, kurtosis of\n"
+            "                ax, max_ball_force (N), fault_amplitude (squared-envelope line\n"
+            "                at BPFO, or BPFI for an inner-race dent), wall_seconds; rows in\n"
+            "                case order\n"
+            "  cases/NNNN/   summary.json and row.csv of each case (signal.csv with\n"
+            "                --keep-signals)\n"
+            "  sweep.json    the grid and base configuration\n"
+            "  trend_<metric>_vs_<key>.png/.svg   unless --no-plots\n"
+            "Resumable: run the same command again after an interruption and only the\n"
+            "cases not done are computed; a different grid or base in DIR is refused\n"
+            "(exit 2).  Ctrl-C stops handing out cases, stops the running ones, writes\n"
+            "results.csv and exits 130.\n");
+}
+
+typedef struct sweep_progress {
+    bool tty;
+    bool drawn;
+} sweep_progress;
+
+static void sweep_progress_cb(void *ctx, long done, long total, long computed, double elapsed)
+{
+    sweep_progress *p = ctx;
+    if (!p->tty)
+        return;
+    double eta = computed > 0 ? elapsed / (double)computed * (double)(total - done) : 0.0;
+    fprintf(stderr, "\rsweep: %ld/%ld cases done, ETA %.0f s   ", done, total, eta);
+    fflush(stderr);
+    p->drawn = true;
+}
+
+static int sweep_threads_default(void)
+{
+    long n = sysconf(_SC_NPROCESSORS_ONLN);
+    return n < 1 ? 1 : (n > 256 ? 256 : (int)n);
+}
+
+static int sweep_parse(int argc, char **argv, cli_opts *o, ds_sweep_grid *g,
+                       ds_sweep_options *so)
+{
+    ds_error err;
+    for (int i = 1; i < argc; i++) {
+        int r = cli_common_option(o, argc, argv, &i);
+        if (r < 0)
+            return 2;
+        if (r > 0)
+            continue;
+        if (!strcmp(argv[i], "--vary") && i + 1 < argc) {
+            if (ds_sweep_grid_add(g, argv[++i], &err))
+                return cli_fail("sweep", &err);
+        } else if (!strcmp(argv[i], "-j") && i + 1 < argc) {
+            char *end;
+            long n = strtol(argv[++i], &end, 10);
+            if (*end || n < 1 || n > 256) {
+                fprintf(stderr, "dentsim sweep: -j '%s': give a number of threads from 1 to "
+                        "256\n", argv[i]);
+                return 2;
+            }
+            so->threads = (int)n;
+        } else if (!strcmp(argv[i], "--keep-signals")) {
+            so->keep_signals = true;
+        } else if (argv[i][0] == '-' && argv[i][1]) {
+            fprintf(stderr, "dentsim sweep: unknown option '%s' (see dentsim sweep --help)\n",
+                    argv[i]);
+            return 2;
+        } else if (o->config) {
+            fprintf(stderr, "dentsim sweep: only one CONFIG file may be given\n");
+            return 2;
+        } else {
+            o->config = argv[i];
+        }
+    }
+    if (!o->help && g->n_axes == 0) {
+        fprintf(stderr, "dentsim sweep: give at least one --vary KEY=SPEC (see dentsim sweep "
+                "--help)\n");
+        return 2;
+    }
+    return 0;
+}
+
+static int sweep_main(int argc, char **argv)
+{
+    cli_opts o = {0};
+    ds_sweep_grid g;
+    ds_sweep_grid_init(&g);
+    ds_sweep_options so = {0};
+    so.threads = sweep_threads_default();
+    int rc = sweep_parse(argc, argv, &o, &g, &so);
+    if (rc || o.help) {
+        if (o.help)
+            sweep_help(stdout);
+        ds_sweep_grid_free(&g);
+        return rc;
+    }
+    ds_config base;
+    rc = cli_load_config(&base, &o);
+    if (rc) {
+        ds_sweep_grid_free(&g);
+        return rc;
+    }
+    sweep_progress prog = {cli_stderr_is_tty(), false};
+    so.outdir = o.outdir ? o.outdir : "sweep";
+    so.plots = !o.no_plots;
+    so.stop = &sweep_stop_flag;
+    so.progress = sweep_progress_cb;
+    so.progress_ctx = &prog;
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = sweep_on_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    ds_sweep_report rep;
+    ds_error err;
+    ds_error_clear(&err);
+    int st = ds_sweep_run(&g, &base, &so, &rep, &err);
+    if (prog.drawn)
+        fputs("\r\033[K", stderr);
+    ds_sweep_grid_free(&g);
+    if (st == DS_ERR_INTERRUPTED) {
+        fprintf(stderr, "dentsim sweep: interrupted: %ld of %ld cases done (%s/results.csv); "
+                "run the same command again to resume\n", rep.total - rep.remaining, rep.total,
+                so.outdir);
+        return 130;
+    }
+    if (st)
+        return cli_fail("sweep", &err);
+    printf("dentsim sweep: %ld cases in %s/results.csv (%ld computed, %ld already done; "
+           "%.2f s wall on %d threads)\n", rep.total, so.outdir, rep.computed, rep.done_before,
+           rep.wall_seconds, so.threads);
+    return 0;
+}
+
+const ds_command ds_command_sweep = {"sweep", "run a grid of cases in parallel: results.csv",
+                                     sweep_main, sweep_help};

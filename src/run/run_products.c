@@ -1,0 +1,214 @@
+/* run_products.c — what a run derives from its signal once integrated: the
+ * envelope analysis of the analysed channel, spectra, the MAT file and the
+ * plots (see dentsim/run.h). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "dentsim/matfile.h"
+#include "dentsim/plot.h"
+#include "dentsim/signal.h"
+#include "run_internal.h"
+
+/* Grow-on-demand array of doubles. */
+static int vec_push(ds_vec *v, double x)
+{
+    if (v->n == v->cap) {
+        size_t cap = v->cap ? 2 * v->cap : 4096;
+        double *d = realloc(v->data, cap * sizeof *d);
+        if (!d)
+            return DS_ERR_NOMEM;
+        v->data = d;
+        v->cap = cap;
+    }
+    v->data[v->n++] = x;
+    return DS_OK;
+}
+
+void ds_vec_free(ds_vec *v)
+{
+    free(v->data);
+    memset(v, 0, sizeof *v);
+}
+
+/* The first passage of a ball over the first defect at least `margin`
+ * seconds into the record: which ball, and when (nominal, slip-free). */
+static void products_passage(ds_run_sink *s, double t0, double margin)
+{
+    const ds_system *sys = &s->model->sys;
+    s->pass_ball = -1;
+    if (sys->n_defects == 0)
+        return;
+    const ds_defect *d = sys->defects[0];
+    double w = ds_defect_relative_rate(d), v = ds_defect_crossing_speed(d);
+    if (w == 0.0 || v <= 0.0)
+        return;
+    s->pass_half = ds_defect_zone(d) / v + 2e-4;
+    double ts = t0 + margin + s->pass_half, best = INFINITY;
+    for (int j = 0; j < sys->geo.balls; j++) {
+        double phi = sys->phi0 + sys->geo.cage_speed * ts + 2.0 * M_PI * j / sys->geo.balls;
+        double psi = ds_angle_wrap(phi - ds_defect_angle(d, ts));
+        double togo = w > 0 ? fmod(-psi + 4.0 * M_PI, 2.0 * M_PI) : fmod(psi + 4.0 * M_PI, 2.0 * M_PI);
+        double dt = togo / fabs(w);
+        if (dt < best) {
+            best = dt;
+            s->pass_ball = j;
+        }
+    }
+    s->pass_time = ts + best;
+}
+
+void ds_run_products_init(ds_run_sink *s, const ds_config *cfg)
+{
+    s->channel_col = s->model->type->channel_column(cfg->output.channel);
+    if (s->channel_col < 0)
+        s->channel_col = 2;
+    s->keep_all = cfg->output.mat;
+    products_passage(s, cfg->simulation.settle_time, 1e-3);
+}
+
+int ds_run_products_sample(ds_run_sink *s, double t, const double *out, const double *qb)
+{
+    int st = vec_push(&s->channel, out[s->channel_col]);
+    if (st == DS_OK && s->keep_all) {
+        st = vec_push(&s->all[0], t);
+        for (int i = 0; i < s->n_outputs && st == DS_OK; i++)
+            st = vec_push(&s->all[i + 1], out[i]);
+    }
+    if (st == DS_OK && s->pass_ball >= 0 && fabs(t - s->pass_time) <= s->pass_half) {
+        st = vec_push(&s->pass_t, t);
+        if (st == DS_OK)
+            st = vec_push(&s->pass_q, qb[s->pass_ball]);
+    }
+    return st;
+}
+
+int ds_run_products_analyse(ds_run_sink *s, const ds_config *cfg, ds_run_result *res,
+                            ds_error *err)
+{
+    if (s->channel.n < 64)
+        return DS_OK; /* too short for spectra: statistics only */
+    int st = ds_analysis_run(&s->analysis, s->channel.data, s->channel.n,
+                             cfg->simulation.sample_rate, &res->frequencies, NULL, err);
+    if (st)
+        return st;
+    s->have_analysis = true;
+    bool inner = s->model->sys.n_defects > 0 &&
+                 ds_defect_race(s->model->sys.defects[0]) == DS_RACE_INNER;
+    const ds_fault_family *fam = &s->analysis.faults.family[inner ? DS_FAULT_BPFI : DS_FAULT_BPFO];
+    res->fault_hz = fam->base_hz;
+    res->fault_amplitude = fam->harmonic[0].amplitude;
+    res->envelope_band[0] = s->analysis.band_lo_hz;
+    res->envelope_band[1] = s->analysis.band_hi_hz;
+    return DS_OK;
+}
+
+static int products_mat(const ds_run_sink *s, const char *dir, const ds_config *cfg,
+                        const ds_run_result *res, ds_error *err)
+{
+    ds_mat_column cols[DS_MAX_OUTPUTS + 1];
+    cols[0] = (ds_mat_column){"t", s->all[0].data};
+    for (int i = 0; i < s->n_outputs; i++)
+        cols[i + 1] = (ds_mat_column){s->model->type->output_names[i], s->all[i + 1].data};
+    const ds_bearing_params *b = &cfg->bearing;
+    ds_mat_param p[] = {
+        {"balls", b->balls}, {"ball_diameter_m", b->ball_diameter},
+        {"pitch_diameter_m", b->pitch_diameter}, {"clearance_m", b->clearance},
+        {"stiffness_N_per_m1p5", res->stiffness}, {"speed_rad_per_s", cfg->operation.speed},
+        {"radial_load_N", cfg->operation.radial_load}, {"mass_kg", cfg->model.mass},
+        {"damping_N_s_per_m", cfg->model.damping},
+        {"dent_depth_m", cfg->n_dents ? cfg->dents[0].depth : 0.0},
+        {"dent_diameter_m", cfg->n_dents ? cfg->dents[0].diameter : 0.0},
+        {"shoulder_height_m", cfg->n_dents ? cfg->dents[0].shoulder_height : 0.0},
+        {"shoulder_location_m", cfg->n_dents ? cfg->dents[0].shoulder_location : 0.0},
+        {"shoulder_width_m", cfg->n_dents ? cfg->dents[0].shoulder_width : 0.0},
+        {"bpfo_hz", res->frequencies.bpfo_hz}, {"bpfi_hz", res->frequencies.bpfi_hz},
+        {"ftf_hz", res->frequencies.ftf_hz}, {"bsf_hz", res->frequencies.bsf_hz},
+        {"shaft_hz", res->frequencies.shaft_hz},
+    };
+    char path[1100];
+    snprintf(path, sizeof path, "%s/signal.mat", dir);
+    return ds_mat_write_signal(path, cols, (size_t)s->n_outputs + 1, s->all[0].n,
+                               cfg->simulation.sample_rate, p, sizeof p / sizeof p[0], err);
+}
+
+static int products_plots(const ds_run_sink *s, const char *dir, const ds_config *cfg,
+                          const ds_run_result *res, ds_error *err)
+{
+    const ds_analysis *a = &s->analysis;
+    size_t n = s->channel.n;
+    double fs = cfg->simulation.sample_rate;
+    double *t = malloc(n * sizeof *t), *f = NULL;
+    if (!t)
+        return ds_error_set(err, DS_ERR_NOMEM, "out of memory for plots");
+    for (size_t k = 0; k < n; k++)
+        t[k] = cfg->simulation.settle_time + (double)k / fs;
+    /* Zoom on the passage whose window we know, else on the largest sample. */
+    double z0, z1;
+    if (s->pass_t.n > 1) {
+        z0 = s->pass_t.data[0];
+        z1 = s->pass_t.data[s->pass_t.n - 1];
+    } else {
+        size_t kmax = 0;
+        for (size_t k = 0; k < n; k++)
+            if (fabs(s->channel.data[k]) > fabs(s->channel.data[kmax]))
+                kmax = k;
+        z0 = t[kmax] - 1e-3;
+        z1 = t[kmax] + 1e-3;
+    }
+    char ylabel[64];
+    snprintf(ylabel, sizeof ylabel, "%s (m/s²)", s->model->type->output_names[s->channel_col]);
+    int st = ds_plot_waveform(dir, "waveform", t, s->channel.data, n, z0, z1, ylabel, err);
+    size_t m = a->spectrum.n_bins > a->envelope.n_bins ? a->spectrum.n_bins : a->envelope.n_bins;
+    if (st == DS_OK && !(f = malloc(m * sizeof *f)))
+        st = ds_error_set(err, DS_ERR_NOMEM, "out of memory for plots");
+    if (st == DS_OK) {
+        for (size_t k = 0; k < a->spectrum.n_bins; k++)
+            f[k] = (double)k * a->spectrum.df;
+        st = ds_plot_spectrum(dir, "spectrum", f, a->spectrum.amplitude, a->spectrum.n_bins,
+                              fs / 2.0, 1, NULL, err);
+    }
+    if (st == DS_OK) {
+        const ds_frequencies *q = &res->frequencies;
+        ds_plot_marker mk[] = {{q->shaft_hz, "shaft", DS_PLOT_AUTO}, {q->ftf_hz, "FTF", DS_PLOT_AUTO},
+                               {q->bsf_hz, "BSF", DS_PLOT_AUTO},     {q->bpfo_hz, "BPFO", DS_PLOT_AUTO},
+                               {2 * q->bpfo_hz, "2×BPFO", DS_PLOT_AUTO}, {q->bpfi_hz, "BPFI", DS_PLOT_AUTO},
+                               {2 * q->bpfi_hz, "2×BPFI", DS_PLOT_AUTO}, {3 * q->bpfo_hz, "3×BPFO", DS_PLOT_AUTO}};
+        for (size_t k = 0; k < a->envelope.n_bins; k++)
+            f[k] = (double)k * a->envelope.df;
+        double fmax = 4.0 * q->bpfi_hz;
+        st = ds_plot_envelope(dir, "envelope", f, a->envelope.amplitude, a->envelope.n_bins, fmax,
+                              mk, sizeof mk / sizeof mk[0], NULL, err);
+    }
+    if (st == DS_OK && s->pass_t.n > 1)
+        st = ds_plot_force(dir, "force", s->pass_t.data, s->pass_q.data, s->pass_t.n,
+                           s->pass_q.data[0], err);
+    free(t);
+    free(f);
+    return st;
+}
+
+int ds_run_products_write(const ds_run_sink *s, const char *dir, const ds_config *cfg,
+                          const ds_run_result *res, ds_error *err)
+{
+    int st = DS_OK;
+    if (s->have_analysis)
+        st = ds_analysis_write_spectra(&s->analysis, dir, err);
+    if (st == DS_OK && cfg->output.mat && s->all[0].n > 0)
+        st = products_mat(s, dir, cfg, res, err);
+    if (st == DS_OK && cfg->output.plots && s->have_analysis)
+        st = products_plots(s, dir, cfg, res, err);
+    return st;
+}
+
+void ds_run_products_free(ds_run_sink *s)
+{
+    ds_vec_free(&s->channel);
+    for (int i = 0; i <= DS_MAX_OUTPUTS; i++)
+        ds_vec_free(&s->all[i]);
+    ds_vec_free(&s->pass_t);
+    ds_vec_free(&s->pass_q);
+    if (s->have_analysis)
+        ds_analysis_free(&s->analysis);
+    s->have_analysis = false;
+}

@@ -1,0 +1,35 @@
+/* sweep_internal.h — pieces of the sweep shared by src/sweep files (internal).
+ *
+ * Directory invariant: a case c is done iff DIR/cases/NNNN/row.csv exists and
+ * parses; row.csv is written atomically after the case's summary.json, so a
+ * sweep stopped at any instant leaves each case either done or redoable. */
+#ifndef DS_SWEEP_INTERNAL_H
+#define DS_SWEEP_INTERNAL_H
+
+#include <stddef.h>
+
+#include "dentsim/sweep.h"
+
+/* DIR/cases/NNNN into buf. */
+void ds_sweep_case_dir(char *buf, size_t n, const char *dir, long c);
+
+/* Create DIR/cases and DIR/sweep.json, or check that an existing sweep.json
+ * describes this grid and base (DS_ERR_INPUT with the difference if not);
+ * removes temporary files left by a killed run. */
+int ds_sweep_state_open(const ds_sweep_grid *g, const ds_config *base, const char *dir,
+                        ds_error *err);
+
+/* Read case c's row.csv: on DS_OK *row is a malloc'd line (no newline) and m
+ * its metrics; DS_ERR_IO if absent, DS_ERR_INPUT if malformed. */
+int ds_sweep_state_load_row(const ds_sweep_grid *g, const char *dir, long c, char **row,
+                            ds_sweep_metrics *m);
+
+/* Write case c's row.csv atomically (its completion mark). */
+int ds_sweep_state_save_row(const char *dir, long c, const char *row, ds_error *err);
+
+/* Rebuild DIR/results.csv from rows[0..n_cases-1] (NULL: not done) in case
+ * order, under a temporary name, fsync'd and renamed. */
+int ds_sweep_state_write_results(const ds_sweep_grid *g, const char *dir, char *const *rows,
+                                 ds_error *err);
+
+#endif
