@@ -1,0 +1,39 @@
+#!/bin/bash
+# test_cli_run_products.sh — the products of `dentsim run` for the default
+# case: plot files of the stated size, signal.mat equal to signal.csv sample
+# for sample (to the CSV's 9 digits), spectra with the BPFO family on top.
+. "$DS_SOURCE_DIR/tests/lib.sh"
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+"$DENTSIM" run -o "$T/r" --set simulation.duration=0.25 --set output.mat=on >/dev/null 2>&1 \
+  && ok "default case with output.mat = on runs" || fail "run failed"
+for p in waveform spectrum envelope force; do
+  f="$T/r/$p.png"
+  if [ -s "$f" ] && "$PYTHON" -c "import struct,sys; d=open(sys.argv[1],'rb').read(24); w,h=struct.unpack('>II',d[16:24]); sys.exit(0 if d[:8]==b'\x89PNG\r\n\x1a\n' and (w,h)==(1200,800) else 1)" "$f"; then
+    ok "$p.png is a 1200x800 PNG"
+  else fail "$p.png missing or of the wrong size"; fi
+  grep -q 'width="1200px"' "$T/r/$p.svg" 2>/dev/null && ok "$p.svg is 1200 px wide" || fail "$p.svg"
+done
+"$PYTHON" - "$T/r" <<'PY' && ok "signal.mat (scipy loadmat) equals signal.csv sample for sample, fs and params present" || fail "signal.mat differs from signal.csv"
+import sys, numpy as np, scipy.io as sio
+d = sys.argv[1]
+m = sio.loadmat(d + "/signal.mat")
+c = np.loadtxt(d + "/signal.csv", delimiter=",", skiprows=1)
+for i, k in enumerate(["t", "x", "y", "ax", "ay"]):
+    v = m[k].ravel()
+    assert v.shape[0] == c.shape[0], (k, v.shape, c.shape)
+    assert np.all(np.abs(v - c[:, i]) <= 5e-9 * np.abs(v) + 1e-300), k
+assert float(m["fs"].ravel()[0]) == 48000.0
+assert "params" in m and m["params"]["balls"][0, 0].ravel()[0] == 9
+PY
+"$PYTHON" - "$T/r" <<'PY' && ok "envelope analysis of the default outer-race dent: verdict BPFO, line within one bin (4 Hz) of BPFO" || fail "envelope analysis"
+import json, sys
+s = json.load(open(sys.argv[1] + "/summary.json"))
+a = s["analysis"]
+assert a["verdict"] == "bpfo", a["verdict"]
+line = a["envelope"]["lines"]["bpfo"]["hz"]
+assert abs(line - s["frequencies"]["bpfo_hz"]) <= max(0.005 * s["frequencies"]["bpfo_hz"], 1 / 0.25), line
+assert abs(s["fault_hz"] - s["frequencies"]["bpfo_hz"]) < 1e-9 and s["fault_amplitude"] > 0
+PY
+[ "$(head -1 "$T/r/spectrum.csv")" = "f_hz,amplitude" ] && ok "spectrum.csv header" || fail "spectrum.csv header: $(head -1 "$T/r/spectrum.csv")"
+finish
