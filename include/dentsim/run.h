@@ -44,14 +44,6 @@ typedef struct ds_run_options {
     void *progress_ctx;
     const char *stepper;  /* GSL stepper name, NULL: default */
     const volatile sig_atomic_t *stop; /* may be NULL */
-    /* In-memory capture of one output column (added for sweeps): if capture
-     * is not NULL, on success *capture holds a malloc'd copy of output
-     * column capture_column (index into output_names, e.g. 2 = ax; signal
-     * units) and *capture_n its length (samples); the caller frees it.  On
-     * failure *capture is NULL and *capture_n 0. */
-    int capture_column;
-    double **capture;
-    long *capture_n;
 } ds_run_options;
 
 typedef struct ds_run_result {

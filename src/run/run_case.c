@@ -26,40 +26,6 @@ static double run_clock(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-/* Append one captured sample, doubling the buffer when full. */
-static int run_capture_add(ds_run_sink *s, double v)
-{
-    if (s->capture_n == s->capture_cap) {
-        double *p = realloc(s->capture, 2 * (size_t)s->capture_cap * sizeof *p);
-        if (!p)
-            return DS_ERR_NOMEM;
-        s->capture = p;
-        s->capture_cap *= 2;
-    }
-    s->capture[s->capture_n++] = v;
-    return DS_OK;
-}
-
-/* Prepare the capture buffer (options.capture): sized for the record. */
-static int run_capture_init(ds_run_sink *s, const ds_config *cfg, const ds_run_options *o,
-                            ds_error *err)
-{
-    *o->capture = NULL;
-    if (o->capture_n)
-        *o->capture_n = 0;
-    if (o->capture_column < 0 || o->capture_column >= s->n_outputs)
-        return ds_error_set(err, DS_ERR_INPUT, "capture column %d is not an output (0 to %d)",
-                            o->capture_column, s->n_outputs - 1);
-    double n = cfg->simulation.duration * cfg->simulation.sample_rate + 16.0;
-    s->capture_cap = n > 1e9 ? 1000000000L : (long)n;
-    s->capture_column = o->capture_column;
-    s->capture = malloc((size_t)s->capture_cap * sizeof *s->capture);
-    if (!s->capture)
-        return ds_error_set(err, DS_ERR_NOMEM, "out of memory capturing %ld samples",
-                            s->capture_cap);
-    return DS_OK;
-}
-
 /* Streams one sample: CSV rows and running statistics. */
 static int run_sample(void *ctx, long k, double t, const double *out, const double *qb)
 {
@@ -70,8 +36,6 @@ static int run_sample(void *ctx, long k, double t, const double *out, const doub
     for (int j = 0; j < s->balls; j++)
         if (qb[j] > s->max_ball_force)
             s->max_ball_force = qb[j];
-    if (s->capture_cap > 0 && run_capture_add(s, out[s->capture_column]))
-        return DS_ERR_NOMEM;
     if (s->signal.fp && ds_csv_row(s->signal.fp, t, out, s->n_outputs) < 0)
         return DS_ERR_IO;
     if (s->forces.fp && ds_csv_row(s->forces.fp, t, qb, s->balls) < 0)
@@ -202,9 +166,7 @@ int ds_run_case(const ds_config *cfg, const ds_run_options *o, ds_run_result *re
     ds_run_products_init(&sink, cfg);
     bool created = false;
     int st = DS_OK;
-    if (o->capture)
-        st = run_capture_init(&sink, cfg, o, err);
-    if (st == DS_OK && o->outdir)
+    if (o->outdir)
         st = run_prepare_dir(o, &created, err);
     if (st == DS_OK && o->outdir && o->write_signal)
         st = run_open(&sink, cfg, o, err);
@@ -230,13 +192,6 @@ int ds_run_case(const ds_config *cfg, const ds_run_options *o, ds_run_result *re
             rmdir(o->outdir); /* only succeeds if we left it empty */
     }
     res->wall_seconds = run_clock() - t0;
-    if (o->capture && st == DS_OK) {
-        *o->capture = sink.capture;
-        if (o->capture_n)
-            *o->capture_n = sink.capture_n;
-    } else {
-        free(sink.capture);
-    }
     ds_run_products_free(&sink);
     ds_model_free(sink.model);
     return st;

@@ -25,9 +25,6 @@ typedef struct ds_run_sink {
     ds_outfile summary;     /* summary.json */
     ds_moments moments[DS_MAX_OUTPUTS];
     double max_ball_force;  /* N */
-    int capture_column;     /* column copied into capture (options.capture) */
-    double *capture;        /* captured samples, owned until handed over; NULL: none */
-    long capture_n, capture_cap; /* samples held, allocated */
     /* products (run_products.c) */
     int channel_col;        /* output column analysed */
     ds_vec channel;         /* that column, m/s^2 */

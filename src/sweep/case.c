@@ -1,4 +1,4 @@
-/* case.c — one sweep case: run, metrics from the in-memory ax channel, and
+/* case.c — one sweep case: run, metrics of its ax channel, and
  * its results row (dentsim/sweep.h). */
 #include "dentsim/sweep.h"
 
@@ -8,73 +8,48 @@
 #include <string.h>
 
 #include "dentsim/run.h"
-#include "dentsim/signal.h"
 
-/* ax is output column 2 of every model ("t,x,y,ax,ay[,...]", run.h);
+/* ax is output column 2 of every model ("x,y,ax,ay[,...]", run.h);
  * checked against the result's names after the run. */
 enum { SWEEP_AX_COLUMN = 2 };
-
-/* The dent's fault family: BPFI for an inner-race dent, BPFO for an outer
- * one and for a healthy bearing (no dent or shape "none"). */
-static int case_fault_family(const ds_config *cfg)
-{
-    for (int i = 0; i < cfg->n_dents; i++)
-        if (strcmp(cfg->dents[i].shape, "none"))
-            return cfg->dents[i].race == DS_RACE_INNER ? DS_FAULT_BPFI : DS_FAULT_BPFO;
-    return DS_FAULT_BPFO;
-}
-
-/* Envelope amplitude at the fault fundamental: the same analysis as
- * `dentsim analyze` (kurtogram band, squared-envelope spectrum, strongest
- * bin within the fault line's tolerance window). */
-static int case_fault_amplitude(const ds_config *cfg, const ds_run_result *res,
-                                const double *ax, long n, double *amp, ds_error *err)
-{
-    ds_analysis a;
-    int st = ds_analysis_run(&a, ax, (size_t)n, cfg->simulation.sample_rate, &res->frequencies,
-                             NULL, err);
-    if (st)
-        return st;
-    *amp = a.faults.family[case_fault_family(cfg)].harmonic[0].amplitude;
-    ds_analysis_free(&a);
-    return DS_OK;
-}
 
 int ds_sweep_case_run(const ds_config *cfg, const char *dir, bool keep_signal,
                       const volatile sig_atomic_t *stop, ds_sweep_metrics *m, ds_error *err)
 {
+    /* The run analyses output.channel and draws per-case plots: analyse ax
+     * (the metrics are of ax) and draw nothing per case (PLplot is
+     * serialised: plots would throttle the threads; trends are drawn at the
+     * end instead). */
+    ds_config c = *cfg;
+    c.output.channel = DS_CHANNEL_AX;
+    c.output.plots = false;
+    c.output.mat = false;
     ds_run_options ro;
     ds_run_options_default(&ro);
-    double *ax = NULL;
-    long n = 0;
     ro.outdir = dir;
     ro.force = true; /* a partial case left by an interrupted sweep is redone */
     ro.write_signal = keep_signal;
     ro.stop = stop;
-    ro.capture_column = SWEEP_AX_COLUMN;
-    ro.capture = &ax;
-    ro.capture_n = &n;
     ds_run_result res;
-    int st = ds_run_case(cfg, &ro, &res, err);
+    int st = ds_run_case(&c, &ro, &res, err);
     if (st)
         return st;
-    if (res.n_outputs <= SWEEP_AX_COLUMN || strcmp(res.output_names[SWEEP_AX_COLUMN], "ax")) {
-        free(ax);
+    if (res.n_outputs <= SWEEP_AX_COLUMN || strcmp(res.output_names[SWEEP_AX_COLUMN], "ax"))
         return ds_error_set(err, DS_ERR_NUMERIC, "sweep: output column %d is not ax",
                             SWEEP_AX_COLUMN);
-    }
     const ds_stats *s = &res.stats[SWEEP_AX_COLUMN];
-    memset(m, 0, sizeof *m);
     m->rms = s->rms;
     m->peak = s->peak;
     m->p2p = s->p2p;
     m->crest = s->crest;
     m->kurtosis = s->kurtosis;
     m->max_ball_force = res.max_ball_force;
-    st = case_fault_amplitude(cfg, &res, ax, n, &m->fault_amplitude, err);
-    free(ax);
+    /* ds_run_case's envelope analysis of ax (kurtogram band, squared-envelope
+     * spectrum): the line at the first dent's BPFO (outer race, or healthy)
+     * or BPFI (inner race), as `dentsim run` reports it */
+    m->fault_amplitude = res.fault_amplitude;
     m->wall_seconds = res.wall_seconds;
-    return st;
+    return DS_OK;
 }
 
 static const double *metric_array(const ds_sweep_metrics *m)
