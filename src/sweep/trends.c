@@ -52,8 +52,12 @@ static int trend_plot(const char *dir, const ds_sweep_grid *g, const ds_sweep_me
         series[l].y = y + l * ax->n;
         series[l].n = (size_t)ax->n;
         if (kl >= 0) {
-            snprintf(labels[l], sizeof labels[l], "%s = %s%s%s", g->axes[kl].key,
-                     g->axes[kl].texts[l], g->axes[kl].unit[0] ? " " : "", g->axes[kl].unit);
+            const ds_sweep_axis *la = &g->axes[kl];
+            if (la->numeric) /* 6 digits read better in a legend than the exact text */
+                snprintf(labels[l], sizeof labels[l], "%s = %.6g%s%s", la->key, la->values[l],
+                         la->unit[0] ? " " : "", la->unit);
+            else
+                snprintf(labels[l], sizeof labels[l], "%s = %s", la->key, la->texts[l]);
             series[l].label = labels[l];
         }
     }
