@@ -3,6 +3,8 @@
  * rpm, deg, GPa only when printing. */
 #include "bearing_report.h"
 
+#include "dentsim/json.h"
+
 #include <math.h>
 #include <stdlib.h>
 
@@ -112,18 +114,13 @@ void report_contact(FILE *out, const ds_contact *ex, const ds_contact *ap,
 
 cJSON *report_frequencies_json(const ds_frequencies *f)
 {
-    cJSON *o = cJSON_CreateObject();
+    cJSON *o = ds_json_frequencies(f);
     cJSON *ord = cJSON_CreateObject();
     if (!o || !ord) {
         cJSON_Delete(o);
         cJSON_Delete(ord);
         return NULL;
     }
-    cJSON_AddNumberToObject(o, "shaft_hz", f->shaft_hz);
-    cJSON_AddNumberToObject(o, "ftf_hz", f->ftf_hz);
-    cJSON_AddNumberToObject(o, "bpfo_hz", f->bpfo_hz);
-    cJSON_AddNumberToObject(o, "bpfi_hz", f->bpfi_hz);
-    cJSON_AddNumberToObject(o, "bsf_hz", f->bsf_hz);
     const double fs = f->shaft_hz > 0.0 ? f->shaft_hz : NAN;
     cJSON_AddNumberToObject(ord, "ftf", f->ftf_hz / fs);
     cJSON_AddNumberToObject(ord, "bpfo", f->bpfo_hz / fs);

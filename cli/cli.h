@@ -40,9 +40,26 @@ typedef struct cli_opts {
  * (message printed). */
 int cli_common_option(cli_opts *o, int argc, char **argv, int *i);
 
-/* Parse argv with only the shared options plus one optional positional
- * CONFIG.  Returns 0, or 2 after printing a usage error. */
+/* A subcommand's own options.  Called with argv[*i] when it is not a shared
+ * option; returns 1 if it consumed it (advancing *i past a value), 0 if it
+ * is not one of the command's, -1 after printing a usage error. */
+typedef int (*cli_extra_fn)(void *ctx, int argc, char **argv, int *i);
+
+/* Parse argv: the shared options, the command's own (extra may be NULL),
+ * and at most one positional argument (CONFIG, or `positional` for the
+ * message) stored in o->config.  Returns 0, or 2 after printing a usage
+ * error naming the command. */
+int cli_parse(cli_opts *o, int argc, char **argv, const char *cmd, const char *positional,
+              cli_extra_fn extra, void *ctx);
+
+/* cli_parse without own options, positional CONFIG. */
 int cli_parse_simple(cli_opts *o, int argc, char **argv, const char *cmd);
+
+/* The start of every configuration-driven subcommand without options of
+ * its own: parse, print `help` on --help, load the configuration.  Returns
+ * -1 when the command should go on with cfg, else the exit status. */
+int cli_begin(cli_opts *o, ds_config *cfg, int argc, char **argv, const char *cmd,
+              void (*help)(FILE *out));
 
 /* Load the configuration named by o (defaults, file, --set). Prints the
  * error and returns its exit status (2 for bad input) on failure, 0 on success. */

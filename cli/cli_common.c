@@ -58,10 +58,13 @@ int cli_common_option(cli_opts *o, int argc, char **argv, int *i)
     return 1;
 }
 
-int cli_parse_simple(cli_opts *o, int argc, char **argv, const char *cmd)
+int cli_parse(cli_opts *o, int argc, char **argv, const char *cmd, const char *positional,
+              cli_extra_fn extra, void *ctx)
 {
     for (int i = 1; i < argc; i++) {
         int r = cli_common_option(o, argc, argv, &i);
+        if (r == 0 && extra)
+            r = extra(ctx, argc, argv, &i);
         if (r < 0)
             return 2;
         if (r > 0)
@@ -72,13 +75,32 @@ int cli_parse_simple(cli_opts *o, int argc, char **argv, const char *cmd)
             return 2;
         }
         if (o->config) {
-            fprintf(stderr, "dentsim %s: only one CONFIG file may be given ('%s' and '%s')\n",
-                    cmd, o->config, argv[i]);
+            fprintf(stderr, "dentsim %s: only one %s may be given ('%s' and '%s')\n", cmd,
+                    positional, o->config, argv[i]);
             return 2;
         }
         o->config = argv[i];
     }
     return 0;
+}
+
+int cli_parse_simple(cli_opts *o, int argc, char **argv, const char *cmd)
+{
+    return cli_parse(o, argc, argv, cmd, "CONFIG file", NULL, NULL);
+}
+
+int cli_begin(cli_opts *o, ds_config *cfg, int argc, char **argv, const char *cmd,
+              void (*help)(FILE *out))
+{
+    int rc = cli_parse_simple(o, argc, argv, cmd);
+    if (rc)
+        return rc;
+    if (o->help) {
+        help(stdout);
+        return 0;
+    }
+    rc = cli_load_config(cfg, o);
+    return rc ? rc : -1;
 }
 
 int cli_load_config(ds_config *cfg, const cli_opts *o)

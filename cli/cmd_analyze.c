@@ -96,34 +96,33 @@ static int parse_valued(analyze_args *a, const char *opt, const char *val)
     return 0;
 }
 
+/* The command's own options, each with a value. */
+static int analyze_option(void *ctx, int argc, char **argv, int *i)
+{
+    static const char *const valued[] = {"--var", "--channel", "--fs", "--rpm", "--band",
+                                          "--levels"};
+    const char *s = argv[*i];
+    bool known = false;
+    for (size_t k = 0; k < sizeof valued / sizeof valued[0]; k++)
+        known = known || !strcmp(s, valued[k]);
+    if (!known)
+        return 0;
+    if (*i + 1 >= argc) {
+        usage_error("missing value for", s);
+        return -1;
+    }
+    if (parse_valued(ctx, s, argv[*i + 1]))
+        return -1;
+    ++*i;
+    return 1;
+}
+
 static int parse_args(analyze_args *a, int argc, char **argv)
 {
-    for (int i = 1; i < argc; i++) {
-        int r = cli_common_option(&a->o, argc, argv, &i);
-        if (r < 0)
-            return 2;
-        if (r > 0)
-            continue;
-        const char *s = argv[i];
-        if (s[0] == '-' && s[1] != '\0') {
-            if (i + 1 >= argc && strcmp(s, "--var") && strcmp(s, "--channel") &&
-                strcmp(s, "--fs") && strcmp(s, "--rpm") && strcmp(s, "--band") &&
-                strcmp(s, "--levels"))
-                return usage_error("unknown option", s);
-            if (i + 1 >= argc)
-                return usage_error("missing value for", s);
-            r = parse_valued(a, s, argv[i + 1]);
-            if (r < 0)
-                return usage_error("unknown option", s);
-            if (r > 0)
-                return r;
-            i++;
-            continue;
-        }
-        if (a->file)
-            return usage_error("only one FILE may be given; extra", s);
-        a->file = s;
-    }
+    if (cli_parse(&a->o, argc, argv, "analyze", "FILE", analyze_option, a))
+        return 2;
+    a->file = a->o.config; /* the positional argument is the recording */
+    a->o.config = NULL;
     if (!a->file && !a->o.help) {
         fprintf(stderr, "dentsim analyze: no FILE given (see dentsim analyze --help)\n");
         return 2;

@@ -21,31 +21,23 @@ static void help(FILE *out)
           out);
 }
 
+/* The command's own option: --markdown. */
+static int config_option(void *ctx, int argc, char **argv, int *i)
+{
+    (void)argc;
+    if (strcmp(argv[*i], "--markdown"))
+        return 0;
+    *(bool *)ctx = true;
+    return 1;
+}
+
 static int run(int argc, char **argv)
 {
     cli_opts o;
     memset(&o, 0, sizeof o);
     bool markdown = false;
-    for (int i = 1; i < argc; i++) {
-        int r = cli_common_option(&o, argc, argv, &i);
-        if (r < 0)
-            return 2;
-        if (r > 0)
-            continue;
-        if (!strcmp(argv[i], "--markdown")) {
-            markdown = true;
-        } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
-            fprintf(stderr, "dentsim config: unknown option '%s' (see dentsim config --help)\n",
-                    argv[i]);
-            return 2;
-        } else if (o.config) {
-            fprintf(stderr, "dentsim config: only one CONFIG file may be given ('%s' and '%s')\n",
-                    o.config, argv[i]);
-            return 2;
-        } else {
-            o.config = argv[i];
-        }
-    }
+    if (cli_parse(&o, argc, argv, "config", "CONFIG file", config_option, &markdown))
+        return 2;
     if (o.help) {
         help(stdout);
         return 0;

@@ -23,16 +23,9 @@ static void help(FILE *out)
 static int run(int argc, char **argv)
 {
     cli_opts o = {0};
-    int rc = cli_parse_simple(&o, argc, argv, "frequencies");
-    if (rc)
-        return rc;
-    if (o.help) {
-        help(stdout);
-        return 0;
-    }
     ds_config cfg;
-    rc = cli_load_config(&cfg, &o);
-    if (rc)
+    int rc = cli_begin(&o, &cfg, argc, argv, "frequencies", help);
+    if (rc >= 0)
         return rc;
     ds_geometry g;
     ds_frequencies f;

@@ -168,15 +168,9 @@ static int print_json(const ds_config *cfg, ds_defect *const *d, int n, const ch
 static int run(int argc, char **argv)
 {
     cli_opts o = {0};
-    int rc = cli_parse_simple(&o, argc, argv, "profile");
-    if (rc)
-        return rc;
-    if (o.help) {
-        help(stdout);
-        return 0;
-    }
     ds_config cfg;
-    if ((rc = cli_load_config(&cfg, &o)))
+    int rc = cli_begin(&o, &cfg, argc, argv, "profile", help);
+    if (rc >= 0)
         return rc;
     const char *dir = o.outdir ? o.outdir : "out";
     char path[1024];

@@ -22,28 +22,25 @@ static void run_help(FILE *out)
             "--stepper chooses the GSL stepper (rkck default; rk8pd, rkf45, rk4, rk2).\n");
 }
 
+/* The command's own option: --stepper NAME. */
+static int run_option(void *ctx, int argc, char **argv, int *i)
+{
+    if (strcmp(argv[*i], "--stepper"))
+        return 0;
+    if (*i + 1 >= argc) {
+        fprintf(stderr, "dentsim run: --stepper needs a name (rkck, rk8pd, rkf45, rk4, rk2)\n");
+        return -1;
+    }
+    *(const char **)ctx = argv[++*i];
+    return 1;
+}
+
 static int run_main(int argc, char **argv)
 {
     cli_opts o = {0};
     const char *stepper = NULL;
-    for (int i = 1; i < argc; i++) {
-        int r = cli_common_option(&o, argc, argv, &i);
-        if (r < 0)
-            return 2;
-        if (r > 0)
-            continue;
-        if (!strcmp(argv[i], "--stepper") && i + 1 < argc) {
-            stepper = argv[++i];
-        } else if (argv[i][0] == '-' && argv[i][1]) {
-            fprintf(stderr, "dentsim run: unknown option '%s' (see dentsim run --help)\n", argv[i]);
-            return 2;
-        } else if (o.config) {
-            fprintf(stderr, "dentsim run: only one CONFIG file may be given\n");
-            return 2;
-        } else {
-            o.config = argv[i];
-        }
-    }
+    if (cli_parse(&o, argc, argv, "run", "CONFIG file", run_option, &stepper))
+        return 2;
     if (o.help) {
         run_help(stdout);
         return 0;
@@ -70,7 +67,7 @@ static int run_main(int argc, char **argv)
     cli_progress_done(&bar);
     if (st)
         return cli_fail("run", &err);
-    int col = 2;
+    int col = res.channel_column;
     printf("dentsim run: %ld samples at %.6g Hz in %s/ (%.3f s wall, %lu steps, %lu rhs evaluations)\n",
            res.integrator.samples, cfg.simulation.sample_rate, ro.outdir, res.wall_seconds,
            res.integrator.steps, res.integrator.rhs_evaluations);

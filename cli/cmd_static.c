@@ -139,16 +139,9 @@ static void print_text(const static_result *r, const ds_config *cfg, const ds_ge
 static int run(int argc, char **argv)
 {
     cli_opts o = {0};
-    int rc = cli_parse_simple(&o, argc, argv, "static");
-    if (rc)
-        return rc;
-    if (o.help) {
-        help(stdout);
-        return 0;
-    }
     ds_config cfg;
-    rc = cli_load_config(&cfg, &o);
-    if (rc)
+    int rc = cli_begin(&o, &cfg, argc, argv, "static", help);
+    if (rc >= 0)
         return rc;
     ds_contact ex, ap;
     rc = report_contacts(&ex, &ap, &cfg.bearing, "static");

@@ -68,41 +68,51 @@ static int sweep_threads_default(void)
     return n < 1 ? 1 : (n > 256 ? 256 : (int)n);
 }
 
+typedef struct sweep_args {
+    ds_sweep_grid *grid;
+    ds_sweep_options *so;
+} sweep_args;
+
+/* The command's own options: --vary KEY=SPEC, -j N, --keep-signals. */
+static int sweep_option(void *ctx, int argc, char **argv, int *i)
+{
+    sweep_args *a = ctx;
+    const char *s = argv[*i];
+    if (!strcmp(s, "--keep-signals")) {
+        a->so->keep_signals = true;
+        return 1;
+    }
+    if (strcmp(s, "--vary") && strcmp(s, "-j"))
+        return 0;
+    if (*i + 1 >= argc) {
+        fprintf(stderr, "dentsim sweep: %s needs a value (see dentsim sweep --help)\n", s);
+        return -1;
+    }
+    const char *val = argv[++*i];
+    if (!strcmp(s, "--vary")) {
+        ds_error err;
+        if (ds_sweep_grid_add(a->grid, val, &err)) {
+            cli_fail("sweep", &err);
+            return -1;
+        }
+        return 1;
+    }
+    char *end;
+    long n = strtol(val, &end, 10);
+    if (*end || n < 1 || n > 256) {
+        fprintf(stderr, "dentsim sweep: -j '%s': give a number of threads from 1 to 256\n", val);
+        return -1;
+    }
+    a->so->threads = (int)n;
+    return 1;
+}
+
 static int sweep_parse(int argc, char **argv, cli_opts *o, ds_sweep_grid *g,
                        ds_sweep_options *so)
 {
-    ds_error err;
-    for (int i = 1; i < argc; i++) {
-        int r = cli_common_option(o, argc, argv, &i);
-        if (r < 0)
-            return 2;
-        if (r > 0)
-            continue;
-        if (!strcmp(argv[i], "--vary") && i + 1 < argc) {
-            if (ds_sweep_grid_add(g, argv[++i], &err))
-                return cli_fail("sweep", &err);
-        } else if (!strcmp(argv[i], "-j") && i + 1 < argc) {
-            char *end;
-            long n = strtol(argv[++i], &end, 10);
-            if (*end || n < 1 || n > 256) {
-                fprintf(stderr, "dentsim sweep: -j '%s': give a number of threads from 1 to "
-                        "256\n", argv[i]);
-                return 2;
-            }
-            so->threads = (int)n;
-        } else if (!strcmp(argv[i], "--keep-signals")) {
-            so->keep_signals = true;
-        } else if (argv[i][0] == '-' && argv[i][1]) {
-            fprintf(stderr, "dentsim sweep: unknown option '%s' (see dentsim sweep --help)\n",
-                    argv[i]);
-            return 2;
-        } else if (o->config) {
-            fprintf(stderr, "dentsim sweep: only one CONFIG file may be given\n");
-            return 2;
-        } else {
-            o->config = argv[i];
-        }
-    }
+    sweep_args a = {g, so};
+    if (cli_parse(o, argc, argv, "sweep", "CONFIG file", sweep_option, &a))
+        return 2;
     if (!o->help && g->n_axes == 0) {
         fprintf(stderr, "dentsim sweep: give at least one --vary KEY=SPEC (see dentsim sweep "
                 "--help)\n");

@@ -12,6 +12,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "dentsim/bearing.h"
 #include "dentsim/config.h"
 
 static inline ds_bearing_params fixture_bearing(int z, double d, double dm)
@@ -45,6 +46,17 @@ static inline ds_config fixture_config(ds_bearing_params b)
     c.operation.radial_load = 500.0;
     c.operation.cage_angle = 0.0;
     return c;
+}
+
+/* The 6205's derived geometry at 1797 rpm written out by hand (MODEL.md §2),
+ * for tests that must not depend on ds_geometry_init. */
+static inline ds_geometry fixture_geometry_6205(void)
+{
+    double D = 7.94e-3, dm = 39.04e-3, ws = 1797.0 * 2.0 * M_PI / 60.0, gam = D / dm;
+    return (ds_geometry){.balls = 9, .ball_radius = D / 2, .pitch_radius = dm / 2,
+                         .gamma = gam, .inner_radius = (dm - D) / 2,
+                         .outer_radius = (dm + D) / 2, .shaft_speed = ws,
+                         .cage_speed = 0.5 * ws * (1.0 - gam)};
 }
 
 #endif

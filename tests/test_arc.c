@@ -6,17 +6,9 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "bearing_fixture.h"
 #include "check.h"
 #include "dentsim/defect.h"
-
-static ds_geometry g6205(void)
-{
-    double D = 7.94e-3, dm = 39.04e-3, ws = 1797.0 * 2.0 * M_PI / 60.0, gam = D / dm;
-    return (ds_geometry){.balls = 9, .ball_radius = D / 2, .pitch_radius = dm / 2,
-                         .gamma = gam, .inner_radius = (dm - D) / 2,
-                         .outer_radius = (dm + D) / 2, .shaft_speed = ws,
-                         .cage_speed = 0.5 * ws * (1.0 - gam)};
-}
 
 static ds_defect *make(ds_race race, double position)
 {
@@ -24,7 +16,7 @@ static ds_defect *make(ds_race race, double position)
                         .diameter = 0.3e-3, .depth = 5e-6, .shoulder_height = 1e-6,
                         .shoulder_location = 0.17e-3, .shoulder_width = 30e-6,
                         .ball_envelope = true};
-    ds_geometry g = g6205();
+    ds_geometry g = fixture_geometry_6205();
     ds_error err;
     ds_defect *d = ds_defect_alloc(&p, &g, &err);
     if (!d)
@@ -70,7 +62,7 @@ static int zero_crossings(const ball *b, double t_end, double *tz, int max)
 int main(void)
 {
     gsl_set_error_handler_off();
-    ds_geometry g = g6205();
+    ds_geometry g = fixture_geometry_6205();
     double fs = g.shaft_speed / (2 * M_PI);
 
     ds_defect *o = make(DS_RACE_OUTER, 0.7);

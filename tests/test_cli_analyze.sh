@@ -29,8 +29,8 @@ import json, sys, numpy as np, scipy.io as sio
 x = sio.loadmat(sys.argv[1])['X130_DE_time'].ravel()
 s = json.load(open(sys.argv[2]))['stats']
 d = x - x.mean(); m2 = (d**2).mean()
-want = dict(mean=x.mean(), rms=np.sqrt((x**2).mean()), peak=abs(x).max(), peak_to_peak=x.max()-x.min(),
-            crest_factor=abs(x).max()/np.sqrt((x**2).mean()), kurtosis=(d**4).mean()/m2**2, skewness=(d**3).mean()/m2**1.5)
+want = dict(mean=x.mean(), rms=np.sqrt((x**2).mean()), peak=abs(x).max(), p2p=x.max()-x.min(),
+            crest=abs(x).max()/np.sqrt((x**2).mean()), kurtosis=(d**4).mean()/m2**2, skewness=(d**3).mean()/m2**1.5)
 bad = [k for k, v in want.items() if abs(s[k] - v) > 1e-9 * max(abs(v), 1e-3)]
 print("differ:", bad, {k: (s[k], want[k]) for k in bad})
 sys.exit(1 if bad or s['n'] != x.size else 0)

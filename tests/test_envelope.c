@@ -5,19 +5,11 @@
 #include <string.h>
 #include <time.h>
 
+#include "bearing_fixture.h"
 #include "check.h"
 #include "dentsim/defect.h"
 
 /* 6205 (MODEL.md §9): D 7.94 mm, d_m 39.04 mm, 9 balls, 1797 rpm. */
-static ds_geometry g6205(void)
-{
-    double D = 7.94e-3, dm = 39.04e-3, ws = 1797.0 * 2.0 * M_PI / 60.0, gam = D / dm;
-    return (ds_geometry){.balls = 9, .ball_radius = D / 2, .pitch_radius = dm / 2,
-                         .gamma = gam, .inner_radius = (dm - D) / 2,
-                         .outer_radius = (dm + D) / 2, .shaft_speed = ws,
-                         .cage_speed = 0.5 * ws * (1.0 - gam)};
-}
-
 static ds_dent_params dent(const char *shape, ds_race race, double Dd, double Hd, double Hs,
                            double ss, double ls, bool env)
 {
@@ -66,7 +58,7 @@ static double brute(const ds_defect *d, double s)
 
 static ds_defect *make(ds_dent_params p)
 {
-    ds_geometry g = g6205();
+    ds_geometry g = fixture_geometry_6205();
     ds_error err;
     ds_defect *d = ds_defect_alloc(&p, &g, &err);
     if (!d)
@@ -94,7 +86,7 @@ static void test_narrow_dent_chord_drop(void)
     for (int r = 0; r < 2; r++) {
         ds_defect *d = make(dent("dent", r, 0.1e-3, 20e-6, 0, 0, 0, true));
         double R = ds_defect_rolling_radius(d);
-        ds_geometry g = g6205();
+        ds_geometry g = fixture_geometry_6205();
         check_rel("the rolling radius is r_b (1 +- gamma)", R,
                   g.ball_radius * (r ? 1 - g.gamma : 1 + g.gamma), 1e-14);
         ds_defect_figures f;
@@ -280,7 +272,7 @@ static void test_rectangular(void)
 static void test_cost(void)
 {
     ds_dent_params p = default_dent();
-    ds_geometry g = g6205();
+    ds_geometry g = fixture_geometry_6205();
     ds_error err;
     struct timespec t0, t1;
     int reps = 10;

@@ -3,17 +3,9 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "bearing_fixture.h"
 #include "check.h"
 #include "dentsim/defect.h"
-
-static ds_geometry g6205(void)
-{
-    double D = 7.94e-3, dm = 39.04e-3, ws = 1797.0 * 2.0 * M_PI / 60.0, gam = D / dm;
-    return (ds_geometry){.balls = 9, .ball_radius = D / 2, .pitch_radius = dm / 2,
-                         .gamma = gam, .inner_radius = (dm - D) / 2,
-                         .outer_radius = (dm + D) / 2, .shaft_speed = ws,
-                         .cage_speed = 0.5 * ws * (1.0 - gam)};
-}
 
 static ds_dent_params dent(const char *shape, double Hs)
 {
@@ -26,7 +18,7 @@ static ds_dent_params dent(const char *shape, double Hs)
 
 static void expect_error(const char *name, ds_dent_params p, const char *k1, const char *k2)
 {
-    ds_geometry g = g6205();
+    ds_geometry g = fixture_geometry_6205();
     ds_error err = {0};
     ds_defect *d = ds_defect_alloc(&p, &g, &err);
     check_true(name, d == NULL && err.status == DS_ERR_INPUT);
@@ -38,7 +30,7 @@ static void expect_error(const char *name, ds_dent_params p, const char *k1, con
 
 int main(void)
 {
-    ds_geometry g = g6205();
+    ds_geometry g = fixture_geometry_6205();
     ds_error err;
     const ds_defect_type *const *types = ds_defect_types();
     int n = 0;

@@ -57,29 +57,7 @@ typedef struct passage {
     int maxima;             /* local maxima of Q0 above the healthy value by > 1 % */
     double t_max[4], q_max[4];
     double q_min, t_min;    /* dip near the centre */
-    double ax_entry, ax_exit; /* impulse strength of ax at the crests, m/s^2 */
 } passage;
-
-/* Impulse strength of ax near time tc: the largest deviation of ax from the
- * mean of its values tau before and after, within tau of tc: a sharp
- * impulse scores high, a slow swing of the whole shaft scores low. */
-static double impulse_strength(const sim_trace *tr, double tc, double tau)
-{
-    long lag = lround(tau * tr->fs), best = 0;
-    double worst = 0.0;
-    for (long k = lag; k + lag < tr->n; k++) {
-        if (fabs(tr->t[k] - tc) > tau)
-            continue;
-        double a = tr->out[k * tr->n_out + 2];
-        double side = 0.5 * (tr->out[(k - lag) * tr->n_out + 2] + tr->out[(k + lag) * tr->n_out + 2]);
-        if (fabs(a - side) > worst) {
-            worst = fabs(a - side);
-            best = k;
-        }
-    }
-    (void)best;
-    return worst;
-}
 
 static void passage_measure(passage *p, const sim_trace *tr, const sim_trace *h,
                             const ds_config *cfg, double s_lead, double s_trail)
@@ -106,7 +84,6 @@ static void passage_measure(passage *p, const sim_trace *tr, const sim_trace *h,
             p->t_min = t;
         }
     }
-    (void)impulse_strength;
 }
 
 /* The quasi-static force of ball 0 with the envelope e added to its healthy
@@ -143,7 +120,6 @@ static void shoulder_adds_two_force_maxima(bool envelope)
     ds_defect_figures_compute(ds, &fs);
     ds_defect_figures_compute(dn, &fn);
     passage ps, pn;
-    double tau = 2.0 * cs.dents[0].shoulder_width / (cs.dents[0].ball_envelope ? 1.0 : 1.0);
     passage_measure(&ps, &ts, &th, &cs, fs.crest_lead_s, fs.crest_trail_s);
     passage_measure(&pn, &tn, &th, &cn, fs.crest_lead_s, fs.crest_trail_s);
 
@@ -208,12 +184,10 @@ static void shoulder_adds_two_force_maxima(bool envelope)
         printf("      %s entry |dax| %.3g (shoulder) vs %.3g (none); exit extra %.3g at %+.1f us from crest, edge %.3g m/s^2\n",
                tag, entry_s, entry_n, exit_peak, (t_exit_peak - t_trail) * 1e6, exit_edge);
     }
-    (void)tau;
     printf("      %s crests %.4g / %.4g um at s = %.4g / %.4g mm; maxima %.2f / %.2f N; "
-           "dip %.2f N (shoulder) %.2f N (none); |dax| entry %.3g vs %.3g, exit %.3g vs %.3g m/s^2\n",
+           "dip %.2f N (shoulder) %.2f N (none)\n",
            tag, fs.crest_lead * 1e6, fs.crest_trail * 1e6, fs.crest_lead_s * 1e3, fs.crest_trail_s * 1e3,
-           ps.q_max[0], ps.q_max[1], ps.q_min, pn.q_min, ps.ax_entry, pn.ax_entry, ps.ax_exit,
-           pn.ax_exit);
+           ps.q_max[0], ps.q_max[1], ps.q_min, pn.q_min);
     ds_defect_free(ds);
     ds_defect_free(dn);
     sim_trace_free(&ts);

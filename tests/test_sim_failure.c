@@ -39,56 +39,51 @@ static int sink_ok(void *ctx, long k, double t, const double *out, const double 
     return 0;
 }
 
+/* The default 2-DOF model with its acceleration replaced, from state y0,
+ * for 10 ms; returns the status of ds_simulate and its message. */
+static int simulate_with(void (*accel)(const ds_model *, double, const double *, const double *,
+                                       double *, double *),
+                         const double *y0, ds_error *err)
+{
+    ds_config cfg;
+    ds_config_default(&cfg);
+    ds_model *m = ds_model_alloc(&cfg, err);
+    ds_model_type type = ds_model_2dof;
+    type.accel = accel;
+    m->type = &type;
+    ds_sim_request rq = {.model = m, .settle_time = 0.0, .duration = 0.01, .sample_rate = 48000,
+                         .rtol = 1e-8, .atol = 1e-13, .initial = y0, .sample = sink_ok};
+    ds_sim_stats st;
+    int r = ds_simulate(&rq, &st, err);
+    ds_model_free(m);
+    return r;
+}
+
+/* The simulated time a failure message names ("... at t = T s ..."), s. */
+static double message_time(const char *msg)
+{
+    double t = -1.0;
+    const char *p = strstr(msg, "t = ");
+    if (p)
+        sscanf(p + 4, "%lf", &t);
+    return t;
+}
+
 int main(void)
 {
     ds_error err;
-    ds_sim_stats st;
-    ds_model_type t1;
     ds_error_clear(&err);
-    t1 = ds_model_2dof;
-    t1.accel = accel_nan;
-    int r;
-    {
-        ds_config cfg;
-        ds_config_default(&cfg);
-        ds_model *m = ds_model_alloc(&cfg, &err);
-        m->type = &t1;
-        double y0[4] = {1.4648e-5, 0, 0, 0};
-        ds_sim_request rq = {.model = m, .settle_time = 0.0, .duration = 0.01,
-                             .sample_rate = 48000, .rtol = 1e-8, .atol = 1e-13,
-                             .initial = y0, .sample = sink_ok};
-        r = ds_simulate(&rq, &st, &err);
-        ds_model_free(m);
-    }
+    const double y_eq[4] = {1.4648e-5, 0, 0, 0}, y_zero[4] = {0, 0, 0, 0};
+    int r = simulate_with(accel_nan, y_eq, &err);
     check_int("a non-finite acceleration stops the run as a numeric failure", r, DS_ERR_NUMERIC);
     check_contains("the message names the cause", err.message, "non-finite");
-    double t_fail = 0;
-    const char *p = strstr(err.message, "t = ");
-    if (p)
-        sscanf(p + 4, "%lf", &t_fail);
-    check_abs("the message names the simulated time of the failure (s)", t_fail, 2e-3, 1e-4);
+    check_abs("the message names the simulated time of the failure (s)", message_time(err.message),
+              2e-3, 1e-4);
 
-    ds_model_type t2;
     ds_error_clear(&err);
-    t2 = ds_model_2dof;
-    t2.accel = accel_blowup;
-    {
-        ds_config cfg;
-        ds_config_default(&cfg);
-        ds_model *m = ds_model_alloc(&cfg, &err);
-        m->type = &t2;
-        double y0[4] = {0, 0, 0, 0};
-        ds_sim_request rq = {.model = m, .settle_time = 0.0, .duration = 0.01,
-                             .sample_rate = 48000, .rtol = 1e-8, .atol = 1e-13,
-                             .initial = y0, .sample = sink_ok};
-        r = ds_simulate(&rq, &st, &err);
-        ds_model_free(m);
-    }
+    r = simulate_with(accel_blowup, y_zero, &err);
     check_int("a blow-up stops the run as a numeric failure", r, DS_ERR_NUMERIC);
-    t_fail = 0;
-    p = strstr(err.message, "t = ");
-    if (p)
-        sscanf(p + 4, "%lf", &t_fail);
+    double t_fail = message_time(err.message);
     check_true("the blow-up is reported before its singular time 3 ms", t_fail > 2.5e-3 && t_fail <= 3e-3);
     printf("      %s\n", err.message);
 

@@ -46,6 +46,8 @@ typedef struct ds_system {
     double radial_load;    /* F_r, N, along +x */
     int n_defects;
     ds_defect *defects[DS_MAX_DENTS]; /* owned; "none" shapes are dropped */
+    double defect_radius[DS_MAX_DENTS]; /* R of each defect's race, m */
+    double defect_alpha[DS_MAX_DENTS];  /* zone half-angle zone/R, rad */
     double cos_j[DS_MAX_BALLS];       /* cos(2 pi j/Z) */
     double sin_j[DS_MAX_BALLS];       /* sin(2 pi j/Z) */
     ds_slip_table slip;
@@ -55,6 +57,10 @@ typedef struct ds_system {
  * their envelope tables, slip table.  On failure everything is released. */
 int ds_system_init(ds_system *s, const ds_config *cfg, ds_error *err);
 void ds_system_free(ds_system *s);
+
+/* Radial stiffness d f_x / d x of the healthy bearing's static load
+ * distribution at t = 0, N/m (0 if it cannot be solved). */
+double ds_system_static_stiffness(const ds_system *s);
 
 /* Angle of ball j at time t, rad, slip included. */
 double ds_system_ball_angle(const ds_system *s, int j, double t);

@@ -50,6 +50,7 @@ typedef struct ds_run_result {
     int n_outputs;
     const char *output_names[DS_MAX_OUTPUTS];
     ds_stats stats[DS_MAX_OUTPUTS]; /* per output column */
+    int channel_column;             /* column of output.channel (analysed, printed) */
     ds_sim_stats integrator;
     ds_frequencies frequencies;
     double stiffness;               /* K, N/m^1.5 */

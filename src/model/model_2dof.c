@@ -7,7 +7,6 @@
  * motion themselves. */
 #include <math.h>
 
-#include "dentsim/loaddist.h"
 #include "dentsim/model.h"
 
 static const char *const names_2dof[] = {"x", "y", "ax", "ay"};
@@ -55,11 +54,7 @@ static int column_2dof(ds_channel ch)
 /* The contact resonance sqrt(k/m) with k the static stiffness along the load. */
 static void scales_2dof(const ds_model *m, double *scale)
 {
-    ds_loaddist ld;
-    double k = 0.0;
-    if (ds_loaddist_solve(&ld, m->sys.geo.balls, m->sys.phi0, m->sys.stiffness,
-                          m->sys.radial_load, 2.0 * m->sys.half_clearance, NULL) == DS_OK)
-        k = ld.stiffness_xx;
+    double k = ds_system_static_stiffness(&m->sys);
     double w = k > 0.0 ? sqrt(k / m->p.mass) : 1.0e4;
     scale[0] = scale[1] = w;
 }

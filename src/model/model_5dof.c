@@ -11,7 +11,6 @@
  * Outputs: X, Y (m); shaft a_x, a_y; pedestal a_x, a_y; sensor a_xr (m/s^2). */
 #include <math.h>
 
-#include "dentsim/loaddist.h"
 #include "dentsim/model.h"
 
 enum { XS, YS, XP, YP, XR };
@@ -80,11 +79,7 @@ static int column_5dof(ds_channel ch)
 static void scales_5dof(const ds_model *m, double *scale)
 {
     const ds_model_params *p = &m->p;
-    ds_loaddist ld;
-    double k = 0.0;
-    if (ds_loaddist_solve(&ld, m->sys.geo.balls, m->sys.phi0, m->sys.stiffness,
-                          m->sys.radial_load, 2.0 * m->sys.half_clearance, NULL) == DS_OK)
-        k = ld.stiffness_xx;
+    double k = ds_system_static_stiffness(&m->sys);
     double ws = sqrt((k + p->shaft_stiffness) / p->shaft_mass);
     double wp = sqrt((k + p->pedestal_stiffness) / p->pedestal_mass);
     scale[XS] = scale[YS] = ws > 0 ? ws : 1e4;

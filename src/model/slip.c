@@ -15,10 +15,9 @@ static long slip_pass(double a0, double rate, double t)
     return (long)floor(u) - (long)floor(u0);
 }
 
-int ds_slip_table_init(ds_slip_table *tab, const ds_geometry *g, double phi0,
+int ds_slip_table_init(ds_slip_table *tab, const ds_geometry *g,
                        const ds_simulation_params *sim, ds_error *err)
 {
-    (void)phi0;
     tab->passes = 0;
     tab->offset = NULL;
     tab->max_offset = 0.0;

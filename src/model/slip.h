@@ -17,7 +17,7 @@
 
 /* Tabulate the offsets for the whole run (settle + duration).  With
  * sim->slip == 0 the table is empty and every offset is 0. */
-int ds_slip_table_init(ds_slip_table *tab, const ds_geometry *g, double phi0,
+int ds_slip_table_init(ds_slip_table *tab, const ds_geometry *g,
                        const ds_simulation_params *sim, ds_error *err);
 void ds_slip_table_free(ds_slip_table *tab);
 

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "dentsim/contact.h"
+#include "dentsim/loaddist.h"
 #include "slip.h"
 
 int ds_system_init(ds_system *s, const ds_config *cfg, ds_error *err)
@@ -33,9 +34,11 @@ int ds_system_init(ds_system *s, const ds_config *cfg, ds_error *err)
             ds_defect_free(d); /* a healthy "defect" changes nothing */
             continue;
         }
+        s->defect_radius[s->n_defects] = ds_defect_race_radius(d);
+        s->defect_alpha[s->n_defects] = ds_defect_zone(d) / ds_defect_race_radius(d);
         s->defects[s->n_defects++] = d;
     }
-    st = ds_slip_table_init(&s->slip, &s->geo, s->phi0, &cfg->simulation, err);
+    st = ds_slip_table_init(&s->slip, &s->geo, &cfg->simulation, err);
     if (st)
         ds_system_free(s);
     return st;
@@ -47,6 +50,15 @@ void ds_system_free(ds_system *s)
         ds_defect_free(s->defects[i]);
     s->n_defects = 0;
     ds_slip_table_free(&s->slip);
+}
+
+double ds_system_static_stiffness(const ds_system *s)
+{
+    ds_loaddist ld;
+    if (ds_loaddist_solve(&ld, s->geo.balls, s->phi0, s->stiffness, s->radial_load,
+                          2.0 * s->half_clearance, NULL) != DS_OK)
+        return 0.0;
+    return ld.stiffness_xx;
 }
 
 double ds_system_ball_angle(const ds_system *s, int j, double t)
@@ -77,13 +89,9 @@ void ds_system_forces(const ds_system *s, double t, double x, double y, double *
     const int z = s->geo.balls;
     double cage = s->phi0 + s->geo.cage_speed * t;
     double cc = cos(cage), sc = sin(cage);
-    double base[DS_MAX_DENTS], alpha[DS_MAX_DENTS], radius[DS_MAX_DENTS];
-    for (int k = 0; k < s->n_defects; k++) {
-        const ds_defect *d = s->defects[k];
-        base[k] = ds_angle_wrap(cage - ds_defect_angle(d, t));
-        radius[k] = ds_defect_race_radius(d);
-        alpha[k] = ds_defect_zone(d) / radius[k];
-    }
+    double base[DS_MAX_DENTS];
+    for (int k = 0; k < s->n_defects; k++)
+        base[k] = ds_angle_wrap(cage - ds_defect_angle(s->defects[k], t));
     double sx = 0.0, sy = 0.0;
     for (int j = 0; j < z; j++) {
         double c = cc * s->cos_j[j] - sc * s->sin_j[j];
@@ -98,8 +106,8 @@ void ds_system_forces(const ds_system *s, double t, double x, double y, double *
         double delta = x * c + y * sn - s->half_clearance;
         for (int k = 0; k < s->n_defects; k++) {
             double psi = system_psi(s, base[k], j, slip);
-            if (fabs(psi) <= alpha[k])
-                delta += ds_defect_eval(s->defects[k], radius[k] * psi);
+            if (fabs(psi) <= s->defect_alpha[k])
+                delta += ds_defect_eval(s->defects[k], s->defect_radius[k] * psi);
         }
         double qj = delta > 0.0 ? s->stiffness * delta * sqrt(delta) : 0.0;
         if (q)

@@ -120,6 +120,7 @@ static int run_commit(ds_run_sink *s, ds_error *err)
 static void run_fill_result(ds_run_result *res, const ds_run_sink *s)
 {
     res->n_outputs = s->n_outputs;
+    res->channel_column = s->channel_col;
     for (int i = 0; i < s->n_outputs; i++) {
         res->output_names[i] = s->model->type->output_names[i];
         ds_moments_stats(&s->moments[i], &res->stats[i]);

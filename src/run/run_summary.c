@@ -2,33 +2,10 @@
 #include <cjson/cJSON.h>
 #include <stdlib.h>
 
+#include "dentsim/json.h"
 #include "dentsim/outfile.h"
 #include "dentsim/params.h"
 #include "run_internal.h"
-
-static cJSON *summary_stats(const ds_stats *s)
-{
-    cJSON *o = cJSON_CreateObject();
-    cJSON_AddNumberToObject(o, "mean", s->mean);
-    cJSON_AddNumberToObject(o, "rms", s->rms);
-    cJSON_AddNumberToObject(o, "peak", s->peak);
-    cJSON_AddNumberToObject(o, "p2p", s->p2p);
-    cJSON_AddNumberToObject(o, "crest", s->crest);
-    cJSON_AddNumberToObject(o, "kurtosis", s->kurtosis);
-    cJSON_AddNumberToObject(o, "skewness", s->skewness);
-    return o;
-}
-
-static cJSON *summary_frequencies(const ds_frequencies *f)
-{
-    cJSON *o = cJSON_CreateObject();
-    cJSON_AddNumberToObject(o, "shaft_hz", f->shaft_hz);
-    cJSON_AddNumberToObject(o, "ftf_hz", f->ftf_hz);
-    cJSON_AddNumberToObject(o, "bpfo_hz", f->bpfo_hz);
-    cJSON_AddNumberToObject(o, "bpfi_hz", f->bpfi_hz);
-    cJSON_AddNumberToObject(o, "bsf_hz", f->bsf_hz);
-    return o;
-}
 
 static cJSON *summary_build(const ds_config *cfg, const ds_run_result *res,
                             const ds_analysis *a)
@@ -38,11 +15,11 @@ static cJSON *summary_build(const ds_config *cfg, const ds_run_result *res,
     cJSON_AddItemToObject(root, "config", cj ? cJSON_Parse(cj) : cJSON_CreateNull());
     free(cj);
     cJSON_AddNumberToObject(root, "stiffness", res->stiffness);
-    cJSON_AddItemToObject(root, "frequencies", summary_frequencies(&res->frequencies));
+    cJSON_AddItemToObject(root, "frequencies", ds_json_frequencies(&res->frequencies));
     cJSON *stats = cJSON_AddObjectToObject(root, "stats");
     for (int i = 0; i < res->n_outputs; i++)
         if (res->output_names[i][0] != 'x' && res->output_names[i][0] != 'y')
-            cJSON_AddItemToObject(stats, res->output_names[i], summary_stats(&res->stats[i]));
+            cJSON_AddItemToObject(stats, res->output_names[i], ds_json_stats(&res->stats[i]));
     cJSON_AddNumberToObject(root, "max_ball_force", res->max_ball_force);
     cJSON *in = cJSON_AddObjectToObject(root, "integrator");
     cJSON_AddStringToObject(in, "method", res->integrator.method);
@@ -58,10 +35,7 @@ static cJSON *summary_build(const ds_config *cfg, const ds_run_result *res,
         cJSON *ao = aj ? cJSON_Parse(aj) : NULL;
         free(aj);
         if (ao) {
-            cJSON_AddStringToObject(ao, "channel",
-                                    res->output_names[cfg->output.channel <= DS_CHANNEL_AY
-                                                          ? 2 + (int)cfg->output.channel
-                                                          : 2 + (int)cfg->output.channel]);
+            cJSON_AddStringToObject(ao, "channel", res->output_names[res->channel_column]);
             cJSON_AddItemToObject(root, "analysis", ao);
         }
     }

@@ -5,17 +5,14 @@
 
 #include <cjson/cJSON.h>
 
+#include "dentsim/json.h"
+
+/* The shared statistics form plus the number of samples behind it. */
 static cJSON *stats_json(const ds_stats *s, size_t n)
 {
-    cJSON *o = cJSON_CreateObject();
-    cJSON_AddNumberToObject(o, "n", (double)n);
-    cJSON_AddNumberToObject(o, "mean", s->mean);
-    cJSON_AddNumberToObject(o, "rms", s->rms);
-    cJSON_AddNumberToObject(o, "peak", s->peak);
-    cJSON_AddNumberToObject(o, "peak_to_peak", s->p2p);
-    cJSON_AddNumberToObject(o, "crest_factor", s->crest);
-    cJSON_AddNumberToObject(o, "kurtosis", s->kurtosis);
-    cJSON_AddNumberToObject(o, "skewness", s->skewness);
+    cJSON *o = ds_json_stats(s);
+    if (o)
+        cJSON_AddNumberToObject(o, "n", (double)n);
     return o;
 }
 
@@ -78,17 +75,6 @@ static cJSON *envelope_json(const ds_analysis *a)
     return e;
 }
 
-static cJSON *freqs_json(const ds_frequencies *f)
-{
-    cJSON *o = cJSON_CreateObject();
-    cJSON_AddNumberToObject(o, "shaft_hz", f->shaft_hz);
-    cJSON_AddNumberToObject(o, "ftf_hz", f->ftf_hz);
-    cJSON_AddNumberToObject(o, "bpfo_hz", f->bpfo_hz);
-    cJSON_AddNumberToObject(o, "bpfi_hz", f->bpfi_hz);
-    cJSON_AddNumberToObject(o, "bsf_hz", f->bsf_hz);
-    return o;
-}
-
 char *ds_analysis_to_json(const ds_analysis *a)
 {
     cJSON *root = cJSON_CreateObject();
@@ -100,7 +86,7 @@ char *ds_analysis_to_json(const ds_analysis *a)
     cJSON_AddNumberToObject(sp, "df_hz", a->spectrum.df);
     cJSON_AddItemToObject(root, "envelope", envelope_json(a));
     if (a->have_faults) {
-        cJSON_AddItemToObject(root, "frequencies", freqs_json(&a->freqs));
+        cJSON_AddItemToObject(root, "frequencies", ds_json_frequencies(&a->freqs));
         cJSON_AddStringToObject(root, "strongest", ds_fault_family_key(a->faults.strongest));
         cJSON_AddStringToObject(root, "verdict", ds_fault_family_key(a->faults.verdict));
         cJSON_AddStringToObject(root, "verdict_label", ds_fault_family_label(a->faults.verdict));

@@ -5,7 +5,6 @@
 #include <gsl/gsl_odeiv2.h>
 #include <math.h>
 #include <string.h>
-#include <stdlib.h>
 
 #include "zones.h"
 
