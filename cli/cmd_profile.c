@@ -11,6 +11,7 @@
 #include "dentsim/bearing.h"
 #include "dentsim/defect.h"
 #include "dentsim/outfile.h"
+#include "dentsim/plot.h"
 
 #define PROFILE_POINTS 2001 /* samples per dent over its zone */
 
@@ -34,23 +35,58 @@ static void help(FILE *out)
             "           crest_lead, crest_lead_s, crest_trail, crest_trail_s, disturbed_width,\n"
             "           crossing_time, crossing_speed, rolling_radius, race_radius, zone,\n"
             "           narrowest, grid_step, grid_error, ball_envelope}]} in SI units\n"
-            "  --force  overwrite an existing DIR/profile.csv\n",
+            "  --force  overwrite an existing DIR/profile.csv\n"
+            "  --no-plots  skip DIR/profile.png and .svg (z and e against s; profile2, ... for\n"
+            "           further dents)\n",
             PROFILE_POINTS);
 }
 
 static const char *race_name(ds_race r) { return r == DS_RACE_OUTER ? "outer" : "inner"; }
 
+/* The k-th of PROFILE_POINTS arc lengths over the defect's whole zone, m. */
+static double profile_s(const ds_defect *d, int k)
+{
+    double L = ds_defect_zone(d);
+    return -L + 2.0 * L * k / (PROFILE_POINTS - 1);
+}
+
+static bool profile_sampled(const ds_defect *d)
+{
+    return !ds_defect_is_none(d) && ds_defect_zone(d) > 0.0;
+}
+
 static void write_rows(FILE *fp, const ds_defect *d, int index, bool with_index)
 {
-    double L = ds_defect_zone(d); /* sampled range: the whole zone */
-    if (ds_defect_is_none(d) || !(L > 0.0))
+    if (!profile_sampled(d))
         return;
     for (int k = 0; k < PROFILE_POINTS; k++) {
-        double s = -L + 2.0 * L * k / (PROFILE_POINTS - 1);
+        double s = profile_s(d, k);
         if (with_index)
             fprintf(fp, "%d,", index);
         fprintf(fp, "%.9e,%.9e,%.9e\n", s, ds_defect_profile(d, s), ds_defect_eval(d, s));
     }
+}
+
+/* DIR/profile.png/.svg (dent 1), profile2... for further dents: z(s) and
+ * the ball's envelope e(s) on the same samples as profile.csv. */
+static int plot_profiles(const char *dir, ds_defect *const *d, int n, ds_error *err)
+{
+    double s[PROFILE_POINTS], z[PROFILE_POINTS], e[PROFILE_POINTS];
+    int st = DS_OK;
+    for (int i = 0; i < n && st == DS_OK; i++) {
+        if (!profile_sampled(d[i]))
+            continue;
+        for (int k = 0; k < PROFILE_POINTS; k++) {
+            s[k] = profile_s(d[i], k);
+            z[k] = ds_defect_profile(d[i], s[k]);
+            e[k] = ds_defect_eval(d[i], s[k]);
+        }
+        char stem[32];
+        snprintf(stem, sizeof stem, i == 0 ? "profile" : "profile%d", i + 1);
+        st = ds_plot_profile(dir, stem, s, z, ds_defect_params(d[i])->ball_envelope ? e : NULL,
+                             PROFILE_POINTS, err);
+    }
+    return st;
 }
 
 static int write_csv(const char *path, ds_defect *const *d, int n, ds_error *err)
@@ -198,6 +234,8 @@ static int run(int argc, char **argv)
     }
     if (st == DS_OK && (st = ds_mkdir_p(dir, &err)) == DS_OK)
         st = write_csv(path, d, n, &err);
+    if (st == DS_OK && cfg.output.plots && !o.no_plots)
+        st = plot_profiles(dir, d, n, &err);
     if (st == DS_OK)
         rc = o.json ? print_json(&cfg, d, n, path) : (print_text(&cfg, d, n, path), 0);
     else

@@ -74,4 +74,11 @@ expect_fail "an existing profile.csv is kept without --force" 2 "--force" -- pro
 expect_fail "a shoulder inside the dent is refused naming the key" 2 "shoulder_location" -- profile -o bad --set dent.shoulder_location=0.1mm
 expect_fail "an unknown option is refused" 2 "unknown option" -- profile --bogus
 [ ! -e bad/profile.csv ] && ok "a refused profile writes nothing" || fail "a refused profile wrote a file"
+# Plots: the default case draws profile.png/.svg at 1200x800, a second dent
+# profile2; --no-plots draws none.
+png_size() { "$PYTHON" -c "import struct,sys; d=open(sys.argv[1],'rb').read(24); print('%dx%d' % struct.unpack('>II', d[16:24]) if d[:8]==b'\x89PNG\r\n\x1a\n' else 'none')" "$1" 2>/dev/null; }
+[ "$(png_size d1/profile.png)" = "1200x800" ] && [ -s d1/profile.svg ] && ok "profile draws profile.png (1200x800) and profile.svg" || fail "profile plot: $(png_size d1/profile.png)"
+[ "$(png_size d2/profile2.png)" = "1200x800" ] && ok "a second dent gets profile2.png" || fail "profile2.png: $(png_size d2/profile2.png)"
+"$DENTSIM" profile -o d3 --no-plots >/dev/null 2>&1
+[ -f d3/profile.csv ] && [ ! -e d3/profile.png ] && ok "--no-plots writes the CSV and no plot" || fail "--no-plots"
 finish
