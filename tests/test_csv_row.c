@@ -4,7 +4,7 @@
 #include <stdlib.h>
 
 #include "check.h"
-#include "run/run_internal.h"
+#include "io/csv_format.h"
 
 int main(void)
 {

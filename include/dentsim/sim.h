@@ -6,7 +6,10 @@
  * error control
  *   |err_i| <= atol s_i + rtol |y_i|,   s_i = 1 (positions), omega_i (velocities)
  * from the static equilibrium of the healthy bearing at rest, through the
- * settle time (discarded), then sampling exactly at t_k = t_settle + k/f_s.
+ * settle time (discarded), sampling at exactly t_k = t_settle + k/f_s
+ * through the quintic Hermite dense output of each accepted step (q, v, a at
+ * both ends; the accelerations themselves come from the equations of
+ * motion at the interpolated state).
  * The step never jumps over a defect: outside every defect zone a step ends
  * no later than the next entry of a ball into a zone; inside a zone the step
  * is capped to DS_SIM_STEP_FRACTION of the time a ball takes to cross the
@@ -54,7 +57,7 @@ typedef struct ds_sim_request {
 
 typedef struct ds_sim_stats {
     char method[16];            /* stepper name */
-    unsigned long steps;        /* accepted + rejected step attempts by evolve */
+    unsigned long steps;        /* accepted + rejected step attempts */
     unsigned long rejected;     /* rejected steps */
     unsigned long rhs_evaluations;
     long samples;               /* samples delivered */

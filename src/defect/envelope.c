@@ -18,6 +18,7 @@
 
 #include <float.h>
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_machine.h>
 #include <gsl/gsl_min.h>
 #include <math.h>
 #include <stdlib.h>
@@ -77,7 +78,10 @@ static double refine(gsl_min_fminimizer *mz, refine_ctx *c, double lo, double mi
         return best; /* maximum on the bracket's edge: the scan already has it */
     if (gsl_min_fminimizer_set_with_values(mz, &f, mid, fmid, lo, flo, hi, fhi) != GSL_SUCCESS)
         return best;
-    double tol = 1e-6 * (hi - lo);
+    /* Bracket tolerance in v: 1e-6 of the bracket, but no finer than Brent
+     * can resolve near |v| (about sqrt(eps) |v|), else it runs to the
+     * iteration limit; the e error left is slope x tol < 1e-13 m. */
+    double tol = fmax(1e-6 * (hi - lo), 2.0 * GSL_SQRT_DBL_EPSILON * fabs(mid));
     for (int it = 0; it < 60; it++) {
         if (gsl_min_fminimizer_iterate(mz) != GSL_SUCCESS)
             break;

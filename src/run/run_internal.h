@@ -8,6 +8,7 @@
 #include <stddef.h>
 
 #include "dentsim/outfile.h"
+#include "io/csv_format.h"
 #include "dentsim/run.h"
 #include "dentsim/signal.h"
 
@@ -47,12 +48,6 @@ int ds_run_products_write(const ds_run_sink *s, const char *dir, const ds_config
                           const ds_run_result *res, ds_error *err);
 void ds_run_products_free(ds_run_sink *s);
 
-/* Format x with 9 significant digits into buf (>= 24 bytes, no NUL
- * written); returns the length. */
-int ds_csv_format(char *buf, double x);
-
-/* One CSV row "t,v0,...,v{n-1}\n"; negative on write error. */
-int ds_csv_row(FILE *fp, double t, const double *v, int n);
 
 /* summary.json (see run.h) into the temporary file f (left open: the
  * caller commits it with the other outputs). */

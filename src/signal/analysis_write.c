@@ -6,6 +6,7 @@
 #include <stdio.h>
 
 #include "dentsim/outfile.h"
+#include "io/csv_format.h"
 
 /* Write bins [0, last] of s as "f_hz,amplitude" to path. */
 static int write_csv(const char *path, const ds_spectrum *s, size_t last, ds_error *err)
@@ -16,7 +17,10 @@ static int write_csv(const char *path, const ds_spectrum *s, size_t last, ds_err
         return st;
     fprintf(f.fp, "f_hz,amplitude\n");
     for (size_t j = 0; j <= last && j < s->n_bins; j++)
-        fprintf(f.fp, "%.10g,%.10g\n", (double)j * s->df, s->amplitude[j]);
+        if (ds_csv_row(f.fp, (double)j * s->df, &s->amplitude[j], 1) < 0) {
+            ds_outfile_abort(&f);
+            return ds_error_set(err, DS_ERR_IO, "cannot write %s", path);
+        }
     return ds_outfile_commit(&f, err);
 }
 

@@ -4,6 +4,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
 #include <math.h>
+#include <stdbool.h>
 #include <string.h>
 
 #include "zones.h"
@@ -50,18 +51,23 @@ static const gsl_odeiv2_step_type *sim_stepper(const char *name)
 
 long ds_sim_sample_count(double duration, double rate) { return lround(duration * rate); }
 
-/* The GSL objects of one run; all owned here. */
+/* The GSL objects of one run; all owned here.  The step loop is ours (not
+ * gsl_odeiv2_evolve) so that the derivatives at both ends of every accepted
+ * step are at hand for the dense output, without extra evaluations: the
+ * derivative at a step's end is the next step's dydt_in. */
 typedef struct sim_work {
     gsl_odeiv2_step *step;
     gsl_odeiv2_control *control;
-    gsl_odeiv2_evolve *evolve;
     double scale[2 * DS_MAX_DOFS];
+    double y[2 * DS_MAX_DOFS], f[2 * DS_MAX_DOFS];       /* state and dy/dt at t */
+    double y1[2 * DS_MAX_DOFS], f1[2 * DS_MAX_DOFS];     /* at t + h (trial) */
+    double yerr[2 * DS_MAX_DOFS];
+    double t, h;                                         /* s */
+    unsigned long steps, rejected;
 } sim_work;
 
 static void sim_work_free(sim_work *w)
 {
-    if (w->evolve)
-        gsl_odeiv2_evolve_free(w->evolve);
     if (w->control)
         gsl_odeiv2_control_free(w->control);
     if (w->step)
@@ -80,48 +86,94 @@ static int sim_work_alloc(sim_work *w, const ds_sim_request *rq, const gsl_odeiv
     m->type->velocity_scales(m, w->scale + n);
     w->step = gsl_odeiv2_step_alloc(T, dim);
     w->control = gsl_odeiv2_control_scaled_new(rq->atol, rq->rtol, 1.0, 0.0, w->scale, dim);
-    w->evolve = gsl_odeiv2_evolve_alloc(dim);
-    if (!w->step || !w->control || !w->evolve) {
+    if (!w->step || !w->control) {
         sim_work_free(w);
         return ds_error_set(err, DS_ERR_NOMEM, "out of memory for the integrator");
     }
+    gsl_odeiv2_control_init(w->control, rq->atol, rq->rtol, 1.0, 0.0);
     return DS_OK;
 }
 
-/* Advance y from *t to exactly t_target, never stepping over a zone entry. */
-static int sim_advance(sim_work *w, gsl_odeiv2_system *sys, const ds_zones *zones,
-                       const ds_system *s, double *t, double t_target, double *h, double *y,
-                       const ds_sim_request *rq, ds_error *err)
+static int sim_fail(int st, double t, double h, ds_error *err)
 {
-    const int dim = (int)sys->dimension;
-    while (*t < t_target) {
-        if (rq->stop && *rq->stop)
-            return ds_error_set(err, DS_ERR_INTERRUPTED, "interrupted at t = %.9g s", *t);
-        double t_next, cap, t1 = t_target;
-        if (ds_zones_query(zones, s, *t, &t_next, &cap)) {
-            if (*h > cap)
-                *h = cap;
-        } else if (t_next < t1) {
-            t1 = t_next;
+    if (st == GSL_EBADFUNC)
+        return ds_error_set(err, DS_ERR_NUMERIC,
+                            "non-finite acceleration at t = %.9g s: the state diverged "
+                            "(check stiffness, mass and tolerances)", t);
+    return ds_error_set(err, DS_ERR_NUMERIC, "integrator failure at t = %.9g s: %s (step size %.3g s)",
+                        t, gsl_strerror(st), h);
+}
+
+/* One accepted step from w->t, ending no later than t1; rejected trials
+ * shrink the step as the error control says.  On success w->y1, w->f1 hold
+ * the new state and derivative at w->t + hs (*hs the step taken). */
+static int sim_step(sim_work *w, gsl_odeiv2_system *sys, double t1, double cap, double *hs,
+                    ds_error *err)
+{
+    const size_t dim = sys->dimension;
+    for (;;) {
+        double h = fmin(w->h, cap);
+        bool final = w->t + h >= t1;
+        if (final)
+            h = t1 - w->t;
+        memcpy(w->y1, w->y, dim * sizeof(double));
+        int st = gsl_odeiv2_step_apply(w->step, w->t, h, w->y1, w->yerr, w->f, w->f1, sys);
+        if (st != GSL_SUCCESS) {
+            if (st != GSL_EBADFUNC && h > 1e-14 * (1.0 + w->t)) {
+                w->h = 0.5 * h; /* a failed trial: try a smaller step */
+                w->rejected++;
+                continue;
+            }
+            return sim_fail(st, w->t, h, err);
         }
-        int st = gsl_odeiv2_evolve_apply(w->evolve, w->control, w->step, sys, t, t1, h, y);
-        if (st == GSL_EBADFUNC)
-            return ds_error_set(err, DS_ERR_NUMERIC,
-                                "non-finite acceleration at t = %.9g s: the state diverged "
-                                "(check stiffness, mass and tolerances)", *t);
-        if (st != GSL_SUCCESS)
-            return ds_error_set(err, DS_ERR_NUMERIC,
-                                "integrator failure at t = %.9g s: %s (step size %.3g s)", *t,
-                                gsl_strerror(st), *h);
-        for (int i = 0; i < dim; i++)
-            if (!isfinite(y[i]))
-                return ds_error_set(err, DS_ERR_NUMERIC, "non-finite state at t = %.9g s", *t);
-        if (*h < 1e-14 * (1.0 + *t) && *t < t1)
-            return ds_error_set(err, DS_ERR_NUMERIC,
-                                "step size collapsed to %.3g s at t = %.9g s: the tolerances "
-                                "cannot be met", *h, *t);
+        double hn = h;
+        int adj = gsl_odeiv2_control_hadjust(w->control, w->step, w->y1, w->yerr, w->f1, &hn);
+        if (adj == GSL_ODEIV_HADJ_DEC) {
+            w->rejected++;
+            w->h = hn;
+            if (hn < 1e-14 * (1.0 + w->t))
+                return ds_error_set(err, DS_ERR_NUMERIC,
+                                    "step size collapsed to %.3g s at t = %.9g s: the "
+                                    "tolerances cannot be met", hn, w->t);
+            continue;
+        }
+        for (size_t i = 0; i < dim; i++)
+            if (!isfinite(w->y1[i]))
+                return ds_error_set(err, DS_ERR_NUMERIC, "non-finite state at t = %.9g s", w->t);
+        /* A step cut short to land on t1 (or capped in a zone) keeps the
+         * step the error control had reached for the next one. */
+        if (!final && h >= w->h)
+            w->h = hn;
+        w->steps++;
+        *hs = h;
+        return DS_OK;
     }
-    return DS_OK;
+}
+
+/* Dense output: the state at t_a + theta h from the quintic Hermite
+ * interpolant of each coordinate q through q, v, a at both ends (error
+ * O(h^6)), and v from its derivative (O(h^5)).  y0/f0 at t_a, y1/f1 at
+ * t_a + h; y receives [q, v]. */
+static void sim_interpolate(int n, const double *y0, const double *f0, const double *y1,
+                            const double *f1, double h, double th, double *y)
+{
+    double t2 = th * th, t3 = t2 * th, t4 = t3 * th, t5 = t4 * th;
+    double h0 = 1.0 - 10.0 * t3 + 15.0 * t4 - 6.0 * t5, h3 = 1.0 - h0;
+    double h1 = th - 6.0 * t3 + 8.0 * t4 - 3.0 * t5;
+    double h2 = 0.5 * (t2 - 3.0 * t3 + 3.0 * t4 - t5);
+    double h4 = -4.0 * t3 + 7.0 * t4 - 3.0 * t5;
+    double h5 = 0.5 * (t3 - 2.0 * t4 + t5);
+    double d0 = -30.0 * t2 + 60.0 * t3 - 30.0 * t4; /* d/dtheta; d3 = -d0 */
+    double d1 = 1.0 - 18.0 * t2 + 32.0 * t3 - 15.0 * t4;
+    double d2 = 0.5 * (2.0 * th - 9.0 * t2 + 12.0 * t3 - 5.0 * t4);
+    double d4 = -12.0 * t2 + 28.0 * t3 - 15.0 * t4;
+    double d5 = 0.5 * (3.0 * t2 - 8.0 * t3 + 5.0 * t4);
+    for (int i = 0; i < n; i++) {
+        double qa = y0[i], va = y0[n + i], aa = f0[n + i];
+        double qb = y1[i], vb = y1[n + i], ab = f1[n + i];
+        y[i] = h0 * qa + h3 * qb + h * (h1 * va + h4 * vb) + h * h * (h2 * aa + h5 * ab);
+        y[n + i] = (d0 * (qa - qb)) / h + d1 * va + d4 * vb + h * (d2 * aa + d5 * ab);
+    }
 }
 
 static int sim_emit(const ds_sim_request *rq, long k, double t, const double *y)
@@ -132,6 +184,33 @@ static int sim_emit(const ds_sim_request *rq, long k, double t, const double *y)
     m->type->accel(m, t, y, y + n, a, rq->want_ball_forces ? qb : NULL);
     m->type->outputs(y, a, out);
     return rq->sample(rq->sample_ctx, k, t, out, rq->want_ball_forces ? qb : NULL);
+}
+
+/* Deliver the samples k.. whose times lie in (t_a, t_b] (or at t_a for the
+ * very first); returns the next sample index in *k. */
+static int sim_deliver(const ds_sim_request *rq, const sim_work *w, double hs, long *k,
+                       long count, ds_error *err)
+{
+    const int n = rq->model->type->dofs;
+    double y[2 * DS_MAX_DOFS];
+    while (*k < count) {
+        double tk = rq->settle_time + (double)*k / rq->sample_rate;
+        if (tk > w->t + hs)
+            break;
+        double th = hs > 0.0 ? (tk - w->t) / hs : 1.0;
+        if (th >= 1.0)
+            memcpy(y, w->y1, sizeof(double) * (size_t)(2 * n));
+        else
+            sim_interpolate(n, w->y, w->f, w->y1, w->f1, hs, th, y);
+        int st = sim_emit(rq, *k, tk, y);
+        if (st) {
+            if (err && err->message[0] == '\0')
+                ds_error_set(err, st, "the output sink failed at t = %.9g s", tk);
+            return st;
+        }
+        ++*k;
+    }
+    return DS_OK;
 }
 
 int ds_simulate(const ds_sim_request *rq, ds_sim_stats *stats, ds_error *err)
@@ -145,42 +224,51 @@ int ds_simulate(const ds_sim_request *rq, ds_sim_stats *stats, ds_error *err)
     memset(stats, 0, sizeof *stats);
     snprintf(stats->method, sizeof stats->method, "%s", T->name ? T->name : "?");
     const int n = m->type->dofs;
-    double y[2 * DS_MAX_DOFS] = {0};
-    if (rq->initial) {
-        memcpy(y, rq->initial, sizeof(double) * (size_t)(2 * n));
-    } else {
-        int st = ds_model_equilibrium(m, 0.0, y, err);
-        if (st)
-            return st;
-    }
     sim_work w;
     int st = sim_work_alloc(&w, rq, T, err);
     if (st)
         return st;
+    if (rq->initial)
+        memcpy(w.y, rq->initial, sizeof(double) * (size_t)(2 * n));
+    else
+        st = ds_model_equilibrium(m, 0.0, w.y, err);
     rhs_ctx ctx = {m, 0};
     gsl_odeiv2_system sys = {sim_rhs, NULL, (size_t)(2 * n), &ctx};
+    if (st == DS_OK && sim_rhs(0.0, w.y, w.f, &ctx) != GSL_SUCCESS)
+        st = sim_fail(GSL_EBADFUNC, 0.0, 0.0, err);
     ds_zones zones;
     ds_zones_init(&zones, &m->sys, DS_SIM_STEP_FRACTION);
-    long count = ds_sim_sample_count(rq->duration, rq->sample_rate);
-    double t = 0.0, h = 1e-7, total = rq->settle_time + rq->duration;
-    long report_every = count / 200 + 1;
-    for (long k = 0; k < count && st == DS_OK; k++) {
-        double tk = rq->settle_time + (double)k / rq->sample_rate;
-        st = sim_advance(&w, &sys, &zones, &m->sys, &t, tk, &h, y, rq, err);
-        if (st == DS_OK) {
-            st = sim_emit(rq, k, t, y);
-            if (st && err && err->message[0] == '\0')
-                ds_error_set(err, st, "the output sink failed at t = %.9g s", t);
+    long count = ds_sim_sample_count(rq->duration, rq->sample_rate), k = 0;
+    double total = rq->settle_time + rq->duration;
+    double t_end = rq->settle_time + (double)(count - 1) / rq->sample_rate;
+    w.h = 1e-7;
+    memcpy(w.y1, w.y, sizeof w.y); /* a sample at t = 0 is the initial state */
+    if (st == DS_OK)
+        st = sim_deliver(rq, &w, 0.0, &k, count, err);
+    unsigned long report = 0;
+    while (st == DS_OK && k < count) {
+        if (rq->stop && *rq->stop) {
+            st = ds_error_set(err, DS_ERR_INTERRUPTED, "interrupted at t = %.9g s", w.t);
+            break;
         }
+        double t_next, cap = INFINITY, t1 = t_end;
+        if (!ds_zones_query(&zones, &m->sys, w.t, &t_next, &cap) && t_next < t1)
+            t1 = t_next; /* never step over a ball's entry into a defect zone */
+        double hs = 0.0;
+        st = sim_step(&w, &sys, t1, cap, &hs, err);
         if (st == DS_OK)
-            stats->samples = k + 1;
-        if (rq->progress && k % report_every == 0)
-            rq->progress(rq->progress_ctx, total > 0 ? t / total : 1.0);
+            st = sim_deliver(rq, &w, hs, &k, count, err);
+        w.t += hs;
+        memcpy(w.y, w.y1, sizeof w.y);
+        memcpy(w.f, w.f1, sizeof w.f);
+        if (rq->progress && ++report % 256 == 0)
+            rq->progress(rq->progress_ctx, total > 0 ? w.t / total : 1.0);
     }
+    stats->samples = k;
     if (rq->progress && st == DS_OK)
         rq->progress(rq->progress_ctx, 1.0);
-    stats->steps = (unsigned long)w.evolve->count;
-    stats->rejected = (unsigned long)w.evolve->failed_steps;
+    stats->steps = w.steps + w.rejected;
+    stats->rejected = w.rejected;
     stats->rhs_evaluations = ctx.evals;
     sim_work_free(&w);
     return st;

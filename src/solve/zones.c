@@ -9,28 +9,29 @@ void ds_zones_init(ds_zones *z, const ds_system *s, double fraction)
     for (int i = 0; i < z->n; i++) {
         const ds_defect *d = s->defects[i];
         z->rate[i] = ds_defect_relative_rate(d);
-        z->half_angle[i] = ds_defect_zone(d) / ds_defect_race_radius(d) + s->slip.max_offset;
+        z->half_angle[i] = s->defect_alpha[i] + s->slip.max_offset;
         double v = ds_defect_crossing_speed(d);
         z->hcap[i] = v > 0.0 ? fraction * ds_defect_narrowest(d) / v : INFINITY;
     }
 }
 
-/* Nominal (slip-free) relative angle of ball j to defect i, wrapped. */
-static double zone_psi(const ds_system *s, int i, int j, double t)
-{
-    double phi = s->phi0 + s->geo.cage_speed * t + 2.0 * M_PI * j / s->geo.balls;
-    return ds_angle_wrap(phi - ds_defect_angle(s->defects[i], t));
-}
-
+/* Called once per integrator step: one fmod per defect, then each ball by
+ * adding its spacing (the balls are equally spaced in their nominal,
+ * slip-free positions; slip is covered by the widened half-angle). */
 bool ds_zones_query(const ds_zones *z, const ds_system *s, double t, double *t_next,
                     double *hcap)
 {
     bool inside = false;
     double next = INFINITY, cap = INFINITY;
+    const double two_pi = 2.0 * M_PI, spacing = two_pi / s->geo.balls;
+    double cage = s->phi0 + s->geo.cage_speed * t;
     for (int i = 0; i < z->n; i++) {
         double a = z->half_angle[i], w = z->rate[i];
+        double base = ds_angle_wrap(cage - ds_defect_angle(s->defects[i], t));
         for (int j = 0; j < s->geo.balls; j++) {
-            double psi = zone_psi(s, i, j, t);
+            double psi = base + j * spacing; /* in (-pi, 3 pi) */
+            if (psi > M_PI)
+                psi -= two_pi;
             /* Inside, or so close to the entry that rounding decides. */
             if (fabs(psi) <= a * (1.0 + 1e-9)) {
                 inside = true;
@@ -41,8 +42,9 @@ bool ds_zones_query(const ds_zones *z, const ds_system *s, double t, double *t_n
             if (w == 0.0)
                 continue;
             /* Angle still to travel to the entry edge, in [0, 2 pi). */
-            double togo = w > 0.0 ? fmod(-a - psi + 4.0 * M_PI, 2.0 * M_PI)
-                                  : fmod(psi - a + 4.0 * M_PI, 2.0 * M_PI);
+            double togo = w > 0.0 ? -a - psi : psi - a;
+            if (togo < 0.0)
+                togo += two_pi;
             double dt = togo / fabs(w);
             if (dt < next)
                 next = dt;

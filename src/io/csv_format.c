@@ -1,4 +1,4 @@
-/* csv_row.c — CSV rows of doubles at 9 significant digits.
+/* csv_format.c — CSV rows of doubles at 9 significant digits.
  *
  * Written by hand because glibc's printf("%.9g") took about a third of the
  * wall time of a default run (48 000 rows of 5 numbers a simulated second);
@@ -12,7 +12,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "run_internal.h"
+#include "csv_format.h"
 
 /* 10^k for k in [-330, 330] without pow() in the hot path. */
 static double csv_pow10(int k)
@@ -80,8 +80,10 @@ int ds_csv_format(char *buf, double x)
 
 int ds_csv_row(FILE *fp, double t, const double *v, int n)
 {
-    char buf[24 * (DS_MAX_BALLS + 2)];
+    char buf[24 * (DS_CSV_MAX_COLUMNS + 1)];
     int len = ds_csv_format(buf, t);
+    if (n > DS_CSV_MAX_COLUMNS)
+        n = DS_CSV_MAX_COLUMNS;
     for (int i = 0; i < n; i++) {
         buf[len++] = ',';
         len += ds_csv_format(buf + len, v[i]);
