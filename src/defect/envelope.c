@@ -98,7 +98,15 @@ typedef struct grid {
     const double *s, *z;
     long klo, khi;
     double h, R, ext, zmax;
+    const double *bmax; /* max z over each block of GRID_BLOCK support nodes */
 } grid;
+
+/* Support nodes are scanned in blocks: a block whose highest z, lowered by
+ * the ball's sag at the block's nearest point, cannot beat the best so far
+ * is skipped whole.  Only nodes that cannot win are skipped, so the table
+ * is the same as with the plain scan; the scan near the dent centre drops
+ * from ~1000 nodes a node to a few blocks. */
+enum { GRID_BLOCK = 32 };
 
 static double node_envelope(const grid *g, long i, long prev, long *arg)
 {
@@ -122,16 +130,28 @@ static double node_envelope(const grid *g, long i, long prev, long *arg)
         long K = (long)(reach(R, g->zmax - best) / g->h) + 1;
         long lo = i - K > g->klo ? i - K : g->klo;
         long hi = i + K < g->khi ? i + K : g->khi;
-        for (long k = lo; k <= hi; k++) {
-            if (g->z[k] <= best)
-                continue; /* sag >= 0: cannot win */
-            double u = g->s[k] - si;
-            if (fabs(u) >= R)
+        for (long k = lo; k <= hi;) {
+            long bi = (k - g->klo) / GRID_BLOCK;
+            long bend = g->klo + (bi + 1) * GRID_BLOCK - 1;
+            if (bend > hi)
+                bend = hi;
+            double u0 = g->s[k] - si, u1 = g->s[bend] - si;
+            double umin = (u0 <= 0.0 && u1 >= 0.0) ? 0.0 : fmin(fabs(u0), fabs(u1));
+            if (g->bmax[bi] <= best || (umin < R && g->bmax[bi] - sag(R, umin) <= best)) {
+                k = bend + 1;
                 continue;
-            double c = g->z[k] - sag(R, u);
-            if (c > best) {
-                best = c;
-                a = k;
+            }
+            for (; k <= bend; k++) {
+                if (g->z[k] <= best)
+                    continue; /* sag >= 0: cannot win */
+                double u = g->s[k] - si;
+                if (fabs(u) >= R)
+                    continue;
+                double c = g->z[k] - sag(R, u);
+                if (c > best) {
+                    best = c;
+                    a = k;
+                }
             }
         }
     }
@@ -177,9 +197,19 @@ static int fill(ds_envelope *t, const ds_defect_type *type, const ds_dent_params
                 g.zmax = z[i];
         }
     }
-    gsl_min_fminimizer *mz = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
-    if (!mz)
+    long nblk = g.khi >= g.klo ? (g.khi - g.klo) / GRID_BLOCK + 1 : 0;
+    double *bmax = malloc(sizeof(double) * (size_t)(nblk > 0 ? nblk : 1));
+    gsl_min_fminimizer *mz = bmax ? gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent) : NULL;
+    if (!mz) {
+        free(bmax);
         return ds_error_set(err, DS_ERR_NOMEM, "defect envelope: out of memory");
+    }
+    for (long b = 0; b < nblk; b++) {
+        bmax[b] = -HUGE_VAL;
+        for (long k = g.klo + b * GRID_BLOCK; k <= g.khi && k < g.klo + (b + 1) * GRID_BLOCK; k++)
+            bmax[b] = fmax(bmax[b], z[k]);
+    }
+    g.bmax = bmax;
     refine_ctx c = {.type = type, .p = p, .R = R, .s = 0.0, .ext = ext};
     long prev = -1;
     for (size_t i = 0; i < t->n; i++) {
@@ -194,6 +224,7 @@ static int fill(ds_envelope *t, const ds_defect_type *type, const ds_dent_params
         prev = a;
     }
     gsl_min_fminimizer_free(mz);
+    free(bmax);
     if (t->e[0] != 0.0 || t->e[t->n - 1] != 0.0)
         return ds_error_set(err, DS_ERR_NUMERIC,
                             "defect envelope: e = %g m at the zone edge %g m is not 0 (the zone "
