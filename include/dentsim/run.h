@@ -44,6 +44,11 @@ typedef struct ds_run_options {
     void *progress_ctx;
     const char *stepper;  /* GSL stepper name, NULL: default */
     const volatile sig_atomic_t *stop; /* may be NULL */
+    /* May be NULL: sees every recorded sample k at t = t_settle + k/f_s as
+     * the outputs do (after decimation and noise), q_ball = NULL; a
+     * non-zero return stops the run with that status. */
+    ds_sample_fn observe;
+    void *observe_ctx;
 } ds_run_options;
 
 typedef struct ds_run_result {
@@ -60,6 +65,8 @@ typedef struct ds_run_result {
     double fault_amplitude;         /* squared-envelope line there, (channel unit)^2 */
     double envelope_band[2];        /* band of the envelope analysis, Hz */
     double wall_seconds;            /* whole run, s */
+    double internal_rate;           /* rate integrated at, Hz (= sample_rate: no
+                                       decimation; else decimated through soxr) */
 } ds_run_result;
 
 /* Defaults: write everything, no progress bar. */

@@ -42,6 +42,7 @@ void ds_model_free(ds_model *m)
 typedef struct eq_ctx {
     const ds_model *m;
     double t;
+    double step; /* finite-difference step of the Jacobian, m */
 } eq_ctx;
 
 /* Residual: the accelerations at rest, scaled to forces per unit mass. */
@@ -56,6 +57,42 @@ static int eq_residual(const gsl_vector *x, void *params, gsl_vector *f)
     for (int i = 0; i < n; i++)
         gsl_vector_set(f, (size_t)i, a[i]);
     return GSL_SUCCESS;
+}
+
+/* Jacobian by central differences with one fixed step for every
+ * coordinate.  A step relative to |q_j| (GSL's own finite differences)
+ * vanishes for coordinates that are nearly zero at the solution, such as y
+ * when slip breaks the symmetry, and the solver then stalls. */
+static int eq_jacobian(const gsl_vector *x, void *params, gsl_matrix *J)
+{
+    const eq_ctx *c = params;
+    size_t n = x->size;
+    gsl_vector *xp = gsl_vector_alloc(n), *fp = gsl_vector_alloc(n), *fm = gsl_vector_alloc(n);
+    if (!xp || !fp || !fm) {
+        gsl_vector_free(xp);
+        gsl_vector_free(fp);
+        gsl_vector_free(fm);
+        return GSL_ENOMEM;
+    }
+    for (size_t j = 0; j < n; j++) {
+        gsl_vector_memcpy(xp, x);
+        gsl_vector_set(xp, j, gsl_vector_get(x, j) + c->step);
+        eq_residual(xp, params, fp);
+        gsl_vector_set(xp, j, gsl_vector_get(x, j) - c->step);
+        eq_residual(xp, params, fm);
+        for (size_t i = 0; i < n; i++)
+            gsl_matrix_set(J, i, j, (gsl_vector_get(fp, i) - gsl_vector_get(fm, i)) / (2.0 * c->step));
+    }
+    gsl_vector_free(xp);
+    gsl_vector_free(fp);
+    gsl_vector_free(fm);
+    return GSL_SUCCESS;
+}
+
+static int eq_fdf(const gsl_vector *x, void *params, gsl_vector *f, gsl_matrix *J)
+{
+    eq_residual(x, params, f);
+    return eq_jacobian(x, params, J);
 }
 
 int ds_model_equilibrium(const ds_model *m, double t, double *q, ds_error *err)
@@ -73,13 +110,15 @@ int ds_model_equilibrium(const ds_model *m, double t, double *q, ds_error *err)
         return st;
     int n = m->type->dofs;
     m->type->static_guess(m, ld.x, ld.y, q);
-    eq_ctx ctx = {&healthy, t};
-    gsl_multiroot_function fn = {eq_residual, (size_t)n, &ctx};
+    double scale = fabs(ld.x) + fabs(ld.y) + 1e-9;
+    eq_ctx ctx = {&healthy, t, 1e-4 * scale};
+    gsl_multiroot_function_fdf fn = {eq_residual, eq_jacobian, eq_fdf, (size_t)n, &ctx};
     gsl_vector *x = gsl_vector_alloc((size_t)n);
-    gsl_multiroot_fsolver *s = gsl_multiroot_fsolver_alloc(gsl_multiroot_fsolver_hybrids, (size_t)n);
+    gsl_multiroot_fdfsolver *s =
+        gsl_multiroot_fdfsolver_alloc(gsl_multiroot_fdfsolver_hybridsj, (size_t)n);
     if (!x || !s) {
         gsl_vector_free(x);
-        gsl_multiroot_fsolver_free(s);
+        gsl_multiroot_fdfsolver_free(s);
         return ds_error_set(err, DS_ERR_NOMEM, "out of memory for the equilibrium solver");
     }
     /* Reference acceleration: the load on the free model (all springs and
@@ -94,12 +133,11 @@ int ds_model_equilibrium(const ds_model *m, double t, double *q, ds_error *err)
     }
     for (int i = 0; i < n; i++)
         gsl_vector_set(x, (size_t)i, q[i]);
-    gsl_multiroot_fsolver_set(s, &fn, x);
+    gsl_multiroot_fdfsolver_set(s, &fn, x);
     int status = gsl_multiroot_test_residual(s->f, 1e-10 * a_ref);
     int iter = 0;
-    double scale = fabs(ld.x) + fabs(ld.y) + 1e-9;
     while (status == GSL_CONTINUE && iter++ < 200) {
-        int it = gsl_multiroot_fsolver_iterate(s);
+        int it = gsl_multiroot_fdfsolver_iterate(s);
         status = gsl_multiroot_test_residual(s->f, 1e-10 * a_ref);
         if (status == GSL_CONTINUE)
             status = gsl_multiroot_test_delta(s->dx, s->x, 1e-16 * scale, 1e-14);
@@ -109,7 +147,7 @@ int ds_model_equilibrium(const ds_model *m, double t, double *q, ds_error *err)
     for (int i = 0; i < n; i++)
         q[i] = gsl_vector_get(s->x, (size_t)i);
     gsl_vector_free(x);
-    gsl_multiroot_fsolver_free(s);
+    gsl_multiroot_fdfsolver_free(s);
     if (status != GSL_SUCCESS)
         return ds_error_set(err, DS_ERR_NUMERIC,
                             "the static equilibrium of the %s model did not converge (%d iterations)",

@@ -26,21 +26,68 @@ static double run_clock(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-/* Streams one sample: CSV rows and running statistics. */
-static int run_sample(void *ctx, long k, double t, const double *out, const double *qb)
+/* One output frame k at time t: statistics, signal.csv, analysed channel. */
+static int run_output(void *ctx, long k, double t, const double *out)
 {
-    (void)k;
     ds_run_sink *s = ctx;
     for (int i = 0; i < s->n_outputs; i++)
         ds_moments_add(&s->moments[i], out[i]);
+    if (s->signal.fp && ds_csv_row(s->signal.fp, t, out, s->n_outputs) < 0)
+        return DS_ERR_IO;
+    if (s->observe) {
+        int st = s->observe(s->observe_ctx, k, t, out, NULL);
+        if (st)
+            return st;
+    }
+    return ds_run_products_sample(s, t, out);
+}
+
+/* Ball forces at time t: the largest, the passage plot, and forces.csv when
+ * t is an output instant (row_t; NAN: not one). */
+static int run_forces(ds_run_sink *s, double t, double row_t, const double *qb)
+{
     for (int j = 0; j < s->balls; j++)
         if (qb[j] > s->max_ball_force)
             s->max_ball_force = qb[j];
-    if (s->signal.fp && ds_csv_row(s->signal.fp, t, out, s->n_outputs) < 0)
+    if (!isnan(row_t) && s->forces.fp && ds_csv_row(s->forces.fp, row_t, qb, s->balls) < 0)
         return DS_ERR_IO;
-    if (s->forces.fp && ds_csv_row(s->forces.fp, t, qb, s->balls) < 0)
-        return DS_ERR_IO;
-    return ds_run_products_sample(s, t, out, qb);
+    return ds_run_products_force(s, t, qb);
+}
+
+/* Output frame k, after decimation, before noise. */
+static int run_frame(void *ctx, long k, double t, const double *out)
+{
+    ds_run_sink *s = ctx;
+    return s->noisy ? ds_noise_push(&s->noise, k, t, out) : run_output(s, k, t, out);
+}
+
+static int run_decimated(void *ctx, long k, const double *frame)
+{
+    ds_run_sink *s = ctx;
+    return run_frame(s, k, s->t_settle + (double)k / s->fs, frame);
+}
+
+/* One integration sample k at time t.  Without decimation it is output
+ * sample k itself (forces and outputs at the same instant, as always); with
+ * decimation by M, the outputs go through the resampler and the forces are
+ * taken as they are (not filtered) at the internal rate, written to
+ * forces.csv at the output instants (every M-th sample). */
+static int run_sample(void *ctx, long k, double t, const double *out, const double *qb)
+{
+    ds_run_sink *s = ctx;
+    if (!s->decimate) {
+        int st = run_forces(s, t, t, qb);
+        return st ? st : run_frame(s, k, t, out);
+    }
+    long rel = k - s->lead * s->rate_factor, end = s->count * s->rate_factor;
+    if (rel >= 0 && rel < end) {
+        long m = rel / s->rate_factor;
+        double row_t = rel % s->rate_factor == 0 ? s->t_settle + (double)m / s->fs : NAN;
+        int st = run_forces(s, t, row_t, qb);
+        if (st)
+            return st;
+    }
+    return ds_decim_push(&s->decim, out);
 }
 
 static bool run_dir_has_run(const char *dir)
@@ -130,6 +177,35 @@ static void run_fill_result(ds_run_result *res, const ds_run_sink *s)
     ds_frequencies_compute(&res->frequencies, &s->model->sys.geo);
 }
 
+/* The stream between integrator and outputs: internal rate, decimator with
+ * its lead-in and tail, noise stage. */
+static int run_stream_init(ds_run_sink *s, const ds_config *cfg, ds_run_result *res,
+                           ds_error *err)
+{
+    const ds_simulation_params *sim = &cfg->simulation;
+    s->fs = sim->sample_rate;
+    s->t_settle = sim->settle_time;
+    s->count = ds_sim_sample_count(sim->duration, s->fs);
+    double fi = ds_run_internal_rate(s->model, sim);
+    s->rate_factor = (int)lround(fi / s->fs);
+    res->internal_rate = fi;
+    s->decimate = s->rate_factor > 1;
+    int st = DS_OK;
+    if (s->decimate) {
+        /* the lead-in cannot start before t = 0 */
+        s->lead = (long)floor(s->t_settle * s->fs + 1e-9);
+        if (s->lead > DS_DECIM_LEAD)
+            s->lead = DS_DECIM_LEAD;
+        st = ds_decim_init(&s->decim, fi, s->fs, s->n_outputs, s->lead, s->count, run_decimated,
+                           s, err);
+    }
+    s->noisy = sim->noise_snr > DS_NOISE_OFF / 2;
+    if (st == DS_OK && s->noisy)
+        st = ds_noise_init(&s->noise, s->model->type, sim->noise_snr, s->fs, sim->seed,
+                           run_output, s, err);
+    return st;
+}
+
 static int run_simulate(ds_run_sink *sink, const ds_config *cfg, const ds_run_options *o,
                         ds_run_result *res, ds_error *err)
 {
@@ -148,7 +224,22 @@ static int run_simulate(ds_run_sink *sink, const ds_config *cfg, const ds_run_op
         .progress_ctx = o->progress_ctx,
         .stop = o->stop,
     };
-    return ds_simulate(&rq, &res->integrator, err);
+    if (sink->decimate) {
+        /* lead-in before and tail after the record, whole output frames */
+        rq.settle_time = sink->t_settle - (double)sink->lead / sink->fs;
+        rq.duration = (double)(sink->lead + sink->count + DS_DECIM_LEAD) / sink->fs;
+        rq.sample_rate = res->internal_rate;
+    }
+    int st = ds_simulate(&rq, &res->integrator, err);
+    if (st == DS_OK && sink->decimate)
+        st = ds_decim_finish(&sink->decim, err);
+    if (st == DS_OK && sink->noisy)
+        st = ds_noise_finish(&sink->noise);
+    if (st == DS_OK)
+        res->integrator.samples = sink->count;
+    else if (err && err->message[0] == '\0')
+        ds_error_set(err, st, "the output stream failed");
+    return st;
 }
 
 int ds_run_case(const ds_config *cfg, const ds_run_options *o, ds_run_result *res, ds_error *err)
@@ -165,10 +256,14 @@ int ds_run_case(const ds_config *cfg, const ds_run_options *o, ds_run_result *re
     for (int i = 0; i < sink.n_outputs; i++)
         ds_moments_init(&sink.moments[i]);
     ds_run_products_init(&sink, cfg);
+    sink.observe = o->observe;
+    sink.observe_ctx = o->observe_ctx;
     bool created = false;
     int st = DS_OK;
     if (o->outdir)
         st = run_prepare_dir(o, &created, err);
+    if (st == DS_OK)
+        st = run_stream_init(&sink, cfg, res, err);
     if (st == DS_OK && o->outdir && o->write_signal)
         st = run_open(&sink, cfg, o, err);
     if (st == DS_OK)
@@ -194,6 +289,8 @@ int ds_run_case(const ds_config *cfg, const ds_run_options *o, ds_run_result *re
     }
     res->wall_seconds = run_clock() - t0;
     ds_run_products_free(&sink);
+    ds_decim_free(&sink.decim);
+    ds_noise_free(&sink.noise);
     ds_model_free(sink.model);
     return st;
 }

@@ -7,6 +7,9 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include <gsl/gsl_rng.h>
+#include <soxr.h>
+
 #include "dentsim/outfile.h"
 #include "io/csv_format.h"
 #include "dentsim/run.h"
@@ -17,6 +20,80 @@ typedef struct ds_vec {
     size_t n, cap;
 } ds_vec;
 void ds_vec_free(ds_vec *v);
+
+/* --- decimation (run_decimate.c) ------------------------------------- */
+
+#define DS_DECIM_LEAD 160        /* output frames simulated before and after the
+                                    record and dropped (soxr VHQ response: +-134) */
+#define DS_DECIM_AUTO_FACTOR 4.0 /* automatic internal rate >= this x the highest
+                                    natural frequency */
+
+/* Receives output frame k (0-based within the record) of every column. */
+typedef int (*ds_decim_fn)(void *ctx, long k, const double *frame);
+
+/* Streamed low-pass resampler of `channels` interleaved columns, constant
+ * memory.  Invariant: frames delivered so far = delivered; the first `skip`
+ * output frames are dropped, at most `count` are delivered. */
+typedef struct ds_decim {
+    soxr_t soxr;          /* owned */
+    int channels;
+    size_t chunk;         /* input frames per soxr call */
+    size_t out_cap;       /* output frames the buffer holds */
+    double *in, *out;     /* interleaved buffers, column units; owned */
+    size_t n_in;          /* input frames buffered */
+    long skip;            /* output frames still to drop */
+    long remaining;       /* output frames still to deliver */
+    long delivered;
+    ds_decim_fn emit;
+    void *ctx;
+} ds_decim;
+
+/* Create a resampler from in_rate to out_rate (Hz).  On failure d is empty. */
+int ds_decim_init(ds_decim *d, double in_rate, double out_rate, int channels, long skip,
+                  long count, ds_decim_fn emit, void *ctx, ds_error *err);
+/* Feed one input frame (channels values); may deliver output frames. */
+int ds_decim_push(ds_decim *d, const double *frame);
+/* End of input: flush; DS_ERR_NUMERIC if fewer than count frames came out. */
+int ds_decim_finish(ds_decim *d, ds_error *err);
+/* Release; an empty (memset) d is a no-op. */
+void ds_decim_free(ds_decim *d);
+
+/* Highest undamped natural frequency of the model linearised about its
+ * static stiffness k_xx (k_yy bounded by k_xx), Hz. */
+double ds_run_highest_frequency(const ds_model *m);
+/* Rate the run integrates at, Hz: an integer multiple M >= 1 of the output
+ * rate, the smallest >= simulation.internal_rate, or when that is 0 >= 4x
+ * the highest natural frequency (5dof); 2dof automatic: the output rate. */
+double ds_run_internal_rate(const ds_model *m, const ds_simulation_params *sim);
+
+/* --- measurement noise (run_noise.c) --------------------------------- */
+
+#define DS_NOISE_CALIBRATION 0.1 /* s of record whose RMS sets the noise level */
+
+typedef int (*ds_noise_fn)(void *ctx, long k, double t, const double *frame);
+
+/* Adds Normal(0, sigma_i^2) to every m/s^2 column i, sigma_i = RMS_i
+ * 10^(-SNR/20), RMS_i of the first DS_NOISE_CALIBRATION s (held back). */
+typedef struct ds_noise {
+    gsl_rng *rng;         /* owned */
+    int channels;
+    bool noisy[DS_MAX_OUTPUTS];
+    double gain;          /* 10^(-SNR/20), 1 */
+    double sigma[DS_MAX_OUTPUTS]; /* column unit */
+    size_t hold, n_held;  /* frames to hold for the RMS, held so far */
+    double *buf;          /* held frames [t, columns...]; owned */
+    bool calibrated;
+    ds_noise_fn emit;
+    void *ctx;
+} ds_noise;
+
+int ds_noise_init(ds_noise *nz, const ds_model_type *type, double snr_db, double fs,
+                  unsigned long seed, ds_noise_fn emit, void *ctx, ds_error *err);
+int ds_noise_push(ds_noise *nz, long k, double t, const double *frame);
+/* End of the record: releases held frames if the record was short. */
+int ds_noise_finish(ds_noise *nz);
+void ds_noise_free(ds_noise *nz);
+
 
 typedef struct ds_run_sink {
     ds_model *model;        /* owned */
@@ -36,10 +113,24 @@ typedef struct ds_run_sink {
     ds_vec pass_t, pass_q;  /* s, N */
     ds_analysis analysis;
     bool have_analysis;
+    /* stream between the integrator and the outputs (run_case.c) */
+    int rate_factor;        /* M = internal rate / output rate; 1: no decimation */
+    long lead;              /* output frames simulated before the record (dropped) */
+    long count;             /* output frames in the record */
+    double t_settle, fs;    /* record start (s) and output rate (Hz) */
+    bool decimate, noisy;
+    ds_sample_fn observe;   /* ds_run_options.observe, may be NULL */
+    void *observe_ctx;
+    ds_decim decim;
+    ds_noise noise;
 } ds_run_sink;
 
 void ds_run_products_init(ds_run_sink *s, const ds_config *cfg);
-int ds_run_products_sample(ds_run_sink *s, double t, const double *out, const double *qb);
+/* One output sample of every column (channel, MAT columns). */
+int ds_run_products_sample(ds_run_sink *s, double t, const double *out);
+/* Ball forces at time t (N): the force plot's passage.  Called at the
+ * internal rate, so the plot is as fine as the integration samples. */
+int ds_run_products_force(ds_run_sink *s, double t, const double *qb);
 /* Envelope analysis of the channel; fills res->fault_*. */
 int ds_run_products_analyse(ds_run_sink *s, const ds_config *cfg, ds_run_result *res,
                             ds_error *err);

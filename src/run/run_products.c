@@ -31,9 +31,13 @@ void ds_vec_free(ds_vec *v)
     memset(v, 0, sizeof *v);
 }
 
-/* The first passage of a ball over the first defect at least `margin`
- * seconds into the record: which ball, and when (nominal, slip-free). */
-static void products_passage(ds_run_sink *s, double t0, double margin)
+/* The ball passage over the first defect that the force plot and the
+ * waveform zoom show: among the passages inside the record (from `margin`
+ * after its start), the one nearest the centre of the load zone (phi = 0),
+ * the earliest on a tie, so that an inner-race dent is shown loaded.
+ * Nominal (slip-free) times; the relative angle of ball j to the defect
+ * moves at the constant rate w. */
+static void products_passage(ds_run_sink *s, double t0, double duration, double margin)
 {
     const ds_system *sys = &s->model->sys;
     s->pass_ball = -1;
@@ -44,18 +48,22 @@ static void products_passage(ds_run_sink *s, double t0, double margin)
     if (w == 0.0 || v <= 0.0)
         return;
     s->pass_half = ds_defect_zone(d) / v + 2e-4;
-    double ts = t0 + margin + s->pass_half, best = INFINITY;
+    double ts = t0 + margin + s->pass_half, t_end = t0 + duration - s->pass_half;
+    double period = 2.0 * M_PI / fabs(w), best_load = INFINITY;
     for (int j = 0; j < sys->geo.balls; j++) {
         double phi = sys->phi0 + sys->geo.cage_speed * ts + 2.0 * M_PI * j / sys->geo.balls;
         double psi = ds_angle_wrap(phi - ds_defect_angle(d, ts));
         double togo = w > 0 ? fmod(-psi + 4.0 * M_PI, 2.0 * M_PI) : fmod(psi + 4.0 * M_PI, 2.0 * M_PI);
-        double dt = togo / fabs(w);
-        if (dt < best) {
-            best = dt;
-            s->pass_ball = j;
+        for (double tp = ts + togo / fabs(w); tp <= t_end; tp += period) {
+            double off = fabs(ds_angle_wrap(sys->phi0 + sys->geo.cage_speed * tp +
+                                            2.0 * M_PI * j / sys->geo.balls));
+            if (off < best_load - 1e-9 || (fabs(off - best_load) <= 1e-9 && tp < s->pass_time)) {
+                best_load = off;
+                s->pass_ball = j;
+                s->pass_time = tp;
+            }
         }
     }
-    s->pass_time = ts + best;
 }
 
 void ds_run_products_init(ds_run_sink *s, const ds_config *cfg)
@@ -64,10 +72,10 @@ void ds_run_products_init(ds_run_sink *s, const ds_config *cfg)
     if (s->channel_col < 0)
         s->channel_col = 2;
     s->keep_all = cfg->output.mat;
-    products_passage(s, cfg->simulation.settle_time, 1e-3);
+    products_passage(s, cfg->simulation.settle_time, cfg->simulation.duration, 1e-3);
 }
 
-int ds_run_products_sample(ds_run_sink *s, double t, const double *out, const double *qb)
+int ds_run_products_sample(ds_run_sink *s, double t, const double *out)
 {
     int st = vec_push(&s->channel, out[s->channel_col]);
     if (st == DS_OK && s->keep_all) {
@@ -75,7 +83,13 @@ int ds_run_products_sample(ds_run_sink *s, double t, const double *out, const do
         for (int i = 0; i < s->n_outputs && st == DS_OK; i++)
             st = vec_push(&s->all[i + 1], out[i]);
     }
-    if (st == DS_OK && s->pass_ball >= 0 && fabs(t - s->pass_time) <= s->pass_half) {
+    return st;
+}
+
+int ds_run_products_force(ds_run_sink *s, double t, const double *qb)
+{
+    int st = DS_OK;
+    if (s->pass_ball >= 0 && fabs(t - s->pass_time) <= s->pass_half) {
         st = vec_push(&s->pass_t, t);
         if (st == DS_OK)
             st = vec_push(&s->pass_q, qb[s->pass_ball]);

@@ -28,6 +28,7 @@ static cJSON *summary_build(const ds_config *cfg, const ds_run_result *res,
     cJSON_AddNumberToObject(in, "rhs_evaluations", (double)res->integrator.rhs_evaluations);
     cJSON_AddNumberToObject(root, "samples", (double)res->integrator.samples);
     cJSON_AddNumberToObject(root, "sample_rate", cfg->simulation.sample_rate);
+    cJSON_AddNumberToObject(root, "internal_rate", res->internal_rate);
     cJSON_AddNumberToObject(root, "fault_hz", res->fault_hz);
     cJSON_AddNumberToObject(root, "fault_amplitude", res->fault_amplitude);
     if (a) {

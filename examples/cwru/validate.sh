@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# validate.sh — simulate the CWRU drive-end faults (or007.ini, ir007.ini),
+# analyse the matching recordings (130, 105) the same way, and write
+# docs/validation.md with the plots in docs/validation/.
+#
+#   examples/cwru/validate.sh [DENTSIM] [DATA_DIR]
+# DENTSIM: the built program (default: build/dentsim); DATA_DIR: the CWRU
+# files (default: ../shared/data/cwru next to the repository).
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+dentsim=${1:-$root/build/dentsim}
+data=${2:-$root/../shared/data/cwru}
+python=${PYTHON:-/usr/bin/python3}
+out=$root/docs/validation
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+mkdir -p "$out"
+
+
+for c in or007 ir007; do
+    "$dentsim" run "$here/$c.ini" -o "$work/$c" --force --no-plots >/dev/null
+    "$dentsim" analyze "$work/$c" -o "$out/sim_$c" >/dev/null
+done
+"$dentsim" analyze "$data/12k_Drive_End_OR007_at6_0_130.mat" -o "$out/rec_130" >/dev/null
+"$dentsim" analyze "$data/12k_Drive_End_IR007_0_105.mat" -o "$out/rec_105" >/dev/null
+# keep the Markdown's figures small: PNG only, no CSV or SVG copies
+for d in "$out"/sim_* "$out"/rec_*; do
+    rm -f "$d"/*.svg "$d"/*.csv
+done
+"$python" "$here/validate_report.py" report "$out" "$data" "$work" > "$root/docs/validation.md"
+echo "wrote $root/docs/validation.md"

@@ -1,0 +1,180 @@
+/* run_decimate.c — the anti-aliasing decimator between the integrator and
+ * the run's outputs (see run_internal.h), and the automatic internal rate.
+ *
+ * A run whose model has resonances above the output Nyquist frequency is
+ * integrated at an internal rate f_i = M f_s (M integer) and every output
+ * column is passed through libsoxr's very-high-quality linear-phase low-pass
+ * resampler (SOXR_VHQ: 28-bit precision, pass band 0 dB to 0.913 f_s/2
+ * within 0.01 dB, stop band from f_s/2), exactly as a data-acquisition
+ * system's anti-aliasing filter and decimator do.
+ *
+ * Alignment.  soxr compensates its own filter delay: output frame j is the
+ * filtered signal at input time j/f_s (measured: a unit impulse at input
+ * frame i appears centred on output frame i/M).  Its impulse response
+ * spans +-134 output frames above 1e-9 of its peak, independent of M, so a
+ * lead-in of DS_DECIM_LEAD output frames before the record and a tail of as
+ * many after it are simulated and dropped: the kept frames see neither the
+ * zeros soxr assumes before the first input nor the end-of-input flush. */
+#include <gsl/gsl_eigen.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_matrix.h>
+#include <math.h>
+#include <soxr.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "run_internal.h"
+
+#define DECIM_CHUNK 4096 /* input frames per soxr_process call */
+
+int ds_decim_init(ds_decim *d, double in_rate, double out_rate, int channels, long skip,
+                  long count, ds_decim_fn emit, void *ctx, ds_error *err)
+{
+    memset(d, 0, sizeof *d);
+    soxr_io_spec_t io = soxr_io_spec(SOXR_FLOAT64_I, SOXR_FLOAT64_I);
+    soxr_quality_spec_t q = soxr_quality_spec(SOXR_VHQ, SOXR_LINEAR_PHASE);
+    soxr_runtime_spec_t rt = soxr_runtime_spec(1); /* cases run in parallel threads */
+    soxr_error_t e = NULL;
+    d->soxr = soxr_create(in_rate, out_rate, (unsigned)channels, &e, &io, &q, &rt);
+    if (!d->soxr || e)
+        return ds_error_set(err, DS_ERR_INPUT,
+                            "the resampler from %.9g Hz to %.9g Hz could not be created (%s)",
+                            in_rate, out_rate, e ? e : "soxr");
+    d->channels = channels;
+    d->chunk = DECIM_CHUNK;
+    /* room for one chunk's output plus what the flush releases */
+    d->out_cap = (size_t)ceil((double)d->chunk * out_rate / in_rate) + 1024;
+    d->in = malloc(d->chunk * (size_t)channels * sizeof *d->in);
+    d->out = malloc(d->out_cap * (size_t)channels * sizeof *d->out);
+    if (!d->in || !d->out) {
+        ds_decim_free(d);
+        return ds_error_set(err, DS_ERR_NOMEM, "out of memory for the resampler buffers");
+    }
+    d->skip = skip;
+    d->remaining = count;
+    d->emit = emit;
+    d->ctx = ctx;
+    return DS_OK;
+}
+
+/* Hand the frames soxr produced to the sink: drop the lead-in, stop after
+ * `count` frames. */
+static int decim_deliver(ds_decim *d, size_t frames)
+{
+    for (size_t j = 0; j < frames && d->remaining > 0; j++) {
+        if (d->skip > 0) {
+            d->skip--;
+            continue;
+        }
+        int st = d->emit(d->ctx, d->delivered, d->out + j * (size_t)d->channels);
+        if (st)
+            return st;
+        d->delivered++;
+        d->remaining--;
+    }
+    return DS_OK;
+}
+
+/* Resample the buffered input (in = NULL: flush the end of the stream). */
+static int decim_run(ds_decim *d, bool flush)
+{
+    const double *in = d->in;
+    size_t left = d->n_in;
+    do {
+        size_t idone = 0, odone = 0;
+        soxr_error_t e = soxr_process(d->soxr, flush ? NULL : in, left, &idone, d->out,
+                                      d->out_cap, &odone);
+        if (e)
+            return DS_ERR_NUMERIC;
+        int st = decim_deliver(d, odone);
+        if (st)
+            return st;
+        if (flush && odone == 0)
+            break;
+        in += idone * (size_t)d->channels;
+        left -= idone;
+        if (!flush && idone == 0 && odone == 0)
+            break; /* cannot happen with out_cap >= one chunk's output */
+    } while (flush ? d->remaining > 0 : left > 0);
+    d->n_in = 0;
+    return DS_OK;
+}
+
+int ds_decim_push(ds_decim *d, const double *frame)
+{
+    memcpy(d->in + d->n_in * (size_t)d->channels, frame, (size_t)d->channels * sizeof *frame);
+    if (++d->n_in < d->chunk)
+        return DS_OK;
+    return decim_run(d, false);
+}
+
+int ds_decim_finish(ds_decim *d, ds_error *err)
+{
+    int st = d->n_in ? decim_run(d, false) : DS_OK;
+    if (st == DS_OK)
+        st = decim_run(d, true);
+    if (st == DS_OK && d->remaining > 0)
+        st = ds_error_set(err, DS_ERR_NUMERIC,
+                          "the resampler delivered %ld samples fewer than the record needs",
+                          d->remaining);
+    return st;
+}
+
+void ds_decim_free(ds_decim *d)
+{
+    if (d->soxr)
+        soxr_delete(d->soxr);
+    free(d->in);
+    free(d->out);
+    memset(d, 0, sizeof *d);
+}
+
+/* Largest eigenvalue of the symmetric matrix M^{-1/2} K M^{-1/2} (n x n,
+ * K row-major, M diagonal), rad^2/s^2. */
+static double decim_max_eig(const double *k, const double *m, int n)
+{
+    gsl_matrix *a = gsl_matrix_alloc((size_t)n, (size_t)n);
+    gsl_vector *ev = gsl_vector_alloc((size_t)n);
+    gsl_eigen_symm_workspace *w = gsl_eigen_symm_alloc((size_t)n);
+    double top = 0.0;
+    if (a && ev && w) {
+        for (int i = 0; i < n; i++)
+            for (int j = 0; j < n; j++)
+                gsl_matrix_set(a, (size_t)i, (size_t)j, k[i * n + j] / sqrt(m[i] * m[j]));
+        if (gsl_eigen_symm(a, ev, w) == GSL_SUCCESS)
+            top = gsl_vector_max(ev);
+    }
+    gsl_eigen_symm_free(w);
+    gsl_vector_free(ev);
+    gsl_matrix_free(a);
+    return top;
+}
+
+double ds_run_highest_frequency(const ds_model *m)
+{
+    double kc = ds_system_static_stiffness(&m->sys); /* k_xx, N/m; k_yy <= k_xx */
+    if (m->type != &ds_model_5dof)
+        return kc > 0.0 ? sqrt(kc / m->p.mass) / (2.0 * M_PI) : 0.0;
+    const ds_model_params *p = &m->p;
+    /* x: shaft, pedestal, resonator; y: shaft, pedestal (k_xx as bound for k_yy) */
+    double kx[9] = {kc + p->shaft_stiffness, -kc, 0.0,
+                    -kc, kc + p->pedestal_stiffness + p->resonator_stiffness, -p->resonator_stiffness,
+                    0.0, -p->resonator_stiffness, p->resonator_stiffness};
+    double mx[3] = {p->shaft_mass, p->pedestal_mass, p->resonator_mass};
+    double ky[4] = {kc + p->shaft_stiffness, -kc, -kc, kc + p->pedestal_stiffness};
+    double lx = decim_max_eig(kx, mx, 3), ly = decim_max_eig(ky, mx, 2);
+    return sqrt(fmax(lx, ly)) / (2.0 * M_PI);
+}
+
+double ds_run_internal_rate(const ds_model *m, const ds_simulation_params *sim)
+{
+    double fs = sim->sample_rate;
+    double want = sim->internal_rate;
+    if (want <= 0.0) {
+        if (m->type != &ds_model_5dof)
+            return fs; /* 2dof: sampled directly, as before decimation existed */
+        want = DS_DECIM_AUTO_FACTOR * ds_run_highest_frequency(m);
+    }
+    double mult = ceil(want / fs * (1.0 - 1e-12));
+    return (mult < 1.0 ? 1.0 : mult) * fs;
+}
