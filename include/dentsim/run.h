@@ -12,9 +12,12 @@
  *                the channel (f_hz, amplitude)
  *   signal.mat   t, x, y, ax, ay (...), fs and the parameters, when output.mat = on
  *   waveform, spectrum, envelope, force .png/.svg  when output.plots = on
- * Every file is written under a temporary name and renamed only when the
- * whole run has succeeded; on failure nothing new is left behind (a
- * directory the run created is removed again).  Rows are written as they
+ * Every file is written under a temporary name and renamed when complete;
+ * summary.json comes last, so its presence marks a complete run and its
+ * wall_seconds covers every other output.  On failure nothing of the run is
+ * left behind: temporary files are removed, files already renamed are
+ * removed again, and a directory the run created is removed.  Rows are
+ * written as they
  * are computed and statistics are streamed; the memory that grows with the
  * duration is the analysed channel (8 bytes a sample, for its spectra) and,
  * only with output.mat = on, every column (the MAT writer needs them whole).

@@ -159,9 +159,23 @@ static int run_commit(ds_run_sink *s, ds_error *err)
         st = ds_outfile_commit(&s->signal, err);
     if (st == DS_OK && s->forces.fp)
         st = ds_outfile_commit(&s->forces, err);
-    if (st == DS_OK && s->summary.fp)
-        st = ds_outfile_commit(&s->summary, err);
     return st;
+}
+
+/* After a failure past the first rename: the directory must not hold a
+ * mixture of this run and an older one, nor part of this run, so every
+ * file a run writes goes (summary.json, the mark of a complete run, too). */
+static void run_remove_outputs(const char *dir)
+{
+    static const char *const names[] = {
+        "signal.csv",   "forces.csv",   "spectrum.csv", "envelope.csv", "signal.mat",
+        "waveform.png", "waveform.svg", "spectrum.png", "spectrum.svg", "envelope.png",
+        "envelope.svg", "force.png",    "force.svg",    "summary.json"};
+    char p[1100];
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
+        snprintf(p, sizeof p, "%s/%s", dir, names[i]);
+        remove(p);
+    }
 }
 
 static void run_fill_result(ds_run_result *res, const ds_run_sink *s)
@@ -272,18 +286,27 @@ int ds_run_case(const ds_config *cfg, const ds_run_options *o, ds_run_result *re
         run_fill_result(res, &sink);
         st = ds_run_products_analyse(&sink, cfg, res, err);
     }
+    /* Order: the streamed files, then the products, then summary.json last,
+     * so that its presence marks a complete run and its wall_seconds covers
+     * every other output. */
+    bool committed = false;
     if (st == DS_OK) {
-        res->wall_seconds = run_clock() - t0;
-        if (o->outdir)
-            st = ds_run_write_summary(&sink.summary, o->outdir, cfg, res,
-                                      sink.have_analysis ? &sink.analysis : NULL, err);
-    }
-    if (st == DS_OK)
         st = run_commit(&sink, err);
+        committed = st == DS_OK;
+    }
     if (st == DS_OK && o->outdir)
         st = ds_run_products_write(&sink, o->outdir, cfg, res, err);
+    if (st == DS_OK && o->outdir) {
+        res->wall_seconds = run_clock() - t0;
+        st = ds_run_write_summary(&sink.summary, o->outdir, cfg, res,
+                                  sink.have_analysis ? &sink.analysis : NULL, err);
+        if (st == DS_OK)
+            st = ds_outfile_commit(&sink.summary, err);
+    }
     if (st != DS_OK) {
         run_abort(&sink);
+        if (committed && o->outdir)
+            run_remove_outputs(o->outdir);
         if (created)
             rmdir(o->outdir); /* only succeeds if we left it empty */
     }

@@ -140,8 +140,8 @@ int ds_run_products_write(const ds_run_sink *s, const char *dir, const ds_config
 void ds_run_products_free(ds_run_sink *s);
 
 
-/* summary.json (see run.h) into the temporary file f (left open: the
- * caller commits it with the other outputs). */
+/* summary.json (see run.h) into the temporary file f, left open: the caller
+ * commits it after every other output. */
 int ds_run_write_summary(ds_outfile *f, const char *dir, const ds_config *cfg,
                          const ds_run_result *res, const ds_analysis *a, ds_error *err);
 
