@@ -15,6 +15,7 @@
 #include <gsl/gsl_math.h> /* M_PI */
 #include <math.h>
 
+#include "checks.h"
 #include "dentsim/defect.h"
 
 #define DS_DENT_TAIL 1e-12 /* m: shoulder height below which z is taken as 0 */
@@ -65,12 +66,9 @@ static double dent_curvature(const ds_dent_params *p)
 static int dent_validate(const ds_dent_params *p, double race_radius, ds_error *err)
 {
     (void)race_radius;
-    if (!(p->diameter > 0.0) || !isfinite(p->diameter))
-        return ds_error_set(err, DS_ERR_INPUT,
-                            "dent.diameter = %g m must be a finite length > 0", p->diameter);
-    if (!(p->depth > 0.0) || !isfinite(p->depth))
-        return ds_error_set(err, DS_ERR_INPUT,
-                            "dent.depth = %g m must be a finite length > 0", p->depth);
+    int st = ds_defect_check_opening(p, err);
+    if (st)
+        return st;
     if (!(p->shoulder_height >= 0.0) || !isfinite(p->shoulder_height))
         return ds_error_set(err, DS_ERR_INPUT,
                             "dent.shoulder_height = %g m must be a finite length >= 0 "

@@ -9,6 +9,7 @@
  */
 #include <math.h>
 
+#include "checks.h"
 #include "dentsim/defect.h"
 
 static double rect_profile(const ds_dent_params *p, double s)
@@ -23,13 +24,7 @@ static double rect_narrowest(const ds_dent_params *p) { return p->diameter; }
 static int rect_validate(const ds_dent_params *p, double race_radius, ds_error *err)
 {
     (void)race_radius;
-    if (!(p->diameter > 0.0) || !isfinite(p->diameter))
-        return ds_error_set(err, DS_ERR_INPUT,
-                            "dent.diameter = %g m must be a finite length > 0", p->diameter);
-    if (!(p->depth > 0.0) || !isfinite(p->depth))
-        return ds_error_set(err, DS_ERR_INPUT,
-                            "dent.depth = %g m must be a finite length > 0", p->depth);
-    return DS_OK;
+    return ds_defect_check_opening(p, err);
 }
 
 const ds_defect_type ds_shape_rectangular = {
