@@ -61,6 +61,12 @@ target_compile_options(dentsim_cli PRIVATE ${DS_WARNINGS})
 target_compile_definitions(dentsim_cli PRIVATE _XOPEN_SOURCE=700)
 target_link_libraries(dentsim_cli PRIVATE dentsim)
 
+# bench/sim_only: the simulation alone, timed against bench/reference.py.
+add_executable(sim_only ${CMAKE_SOURCE_DIR}/bench/sim_only.c)
+target_compile_options(sim_only PRIVATE ${DS_WARNINGS})
+target_compile_definitions(sim_only PRIVATE _XOPEN_SOURCE=700)
+target_link_libraries(sim_only PRIVATE dentsim)
+
 # Tests: tests/test_*.c are C test programs (one ctest each); tests/test_*.sh
 # are black-box scripts run with the built dentsim as $DENTSIM.
 enable_testing()

@@ -142,6 +142,18 @@ def main(argv):
     lines.append("| wall time, 1 s default case (%s) | %.4g s | %.4g s%s | %.4g× faster |"
                  % ("taskset -c 0" if pin else "any core", s["wall_seconds"], ref_wall_1s,
                     scaled, ref_wall_1s / s["wall_seconds"]))
+    sim_only = None
+    so_path = os.path.join(work, "sim_only.json")
+    if os.path.exists(so_path):
+        sim_only = json.load(open(so_path))
+        lines.append("| simulation only (set-up, integration, ax at the samples, statistics: "
+                     "the reference's work), 1 s default case, best of %d | %.4g s "
+                     "(set-up %.3g s, integration %.3g s) | %.4g s%s | %.4g× faster |"
+                     % (sim_only["repeat"], sim_only["wall_seconds"], sim_only["setup_seconds"],
+                        sim_only["integrate_seconds"], ref_wall_1s, scaled,
+                        ref_wall_1s / sim_only["wall_seconds"]))
+        lines.append("| simulation only, RMS / peak / kurtosis of ax | %.6g / %.6g / %.6g | | |"
+                     % (sim_only["rms"], sim_only["peak"], sim_only["kurtosis"]))
     c_rps = s["integrator"]["rhs_evaluations"] / integrated(s)
     lines.append("| RHS evaluations per simulated second | %.4g | %.4g | %.3g |"
                  % (c_rps, ref_rps, c_rps / ref_rps))
@@ -182,8 +194,12 @@ def main(argv):
         print(wave)
     print("target: 1 s of the default case in < %.2g s wall on one core: %.4g s -> %s"
           % (TARGET_WALL, wall_1s, "met" if wall_1s < TARGET_WALL else "NOT met"))
-    print("target: >= %.0fx faster than the SciPy reference: %.0fx -> %s"
+    print("target, whole dentsim run: >= %.0fx faster than the SciPy reference: %.0fx -> %s"
           % (TARGET_RATIO, ratio, "met" if ratio >= TARGET_RATIO else "NOT met"))
+    if sim_only:
+        so_ratio = ref_wall_1s / sim_only["wall_seconds"]
+        print("target, simulation only (the reference's work): >= %.0fx: %.0fx -> %s"
+              % (TARGET_RATIO, so_ratio, "met" if so_ratio >= TARGET_RATIO else "NOT met"))
     print("acceptance: RMS(ax) within %.0f %%: %.3g %% -> %s"
           % (100 * RMS_LIMIT, 100 * worst, "pass" if worst <= RMS_LIMIT else "FAIL"))
     return 0 if worst <= RMS_LIMIT else 1

@@ -8,6 +8,8 @@
 # bench/compare.py prints the side-by-side table.  Exit status: 0 if RMS(ax)
 # agrees within 1 %, 1 if not, 2 if something could not run.
 #
+# Also runs bench/sim_only (SIM_ONLY, default beside DENTSIM): the simulation
+# alone, the same work as the reference, timed in-process.
 # Environment: DENTSIM (default build/dentsim), PYTHON (default /usr/bin/python3,
 # which has numpy and scipy), REF_DURATION (default 1 s, about 25 s of Python),
 # REPEAT (default 3), KEEP=1 keeps the work directory, REF_ONLY=1 runs only
@@ -72,6 +74,13 @@ if [ "$REF_ONLY" != 1 ]; then
         fi
         i=$((i + 1))
     done
+    # The simulation alone (bench/sim_only.c): the work the reference does.
+    SIM_ONLY=${SIM_ONLY:-$(dirname "$DENTSIM")/sim_only}
+    if [ -x "$SIM_ONLY" ]; then
+        echo "bench: simulation only, 1 s, best of $REPEAT (${pin:-any core})" >&2
+        # shellcheck disable=SC2086
+        ${pin:-env} "$SIM_ONLY" 1 "$REPEAT" >"$work/sim_only.json"
+    fi
     if ! "$PYTHON" -c "import sys; sys.exit(0 if float('$REF_DURATION') == 1.0 else 1)"; then
         echo "bench: dentsim, $REF_DURATION s (for the statistics)" >&2
         # shellcheck disable=SC2086

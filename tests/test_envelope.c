@@ -8,6 +8,7 @@
 #include "bearing_fixture.h"
 #include "check.h"
 #include "dentsim/defect.h"
+#include "defect/envelope.h" /* internal: the table itself */
 
 /* 6205 (MODEL.md §9): D 7.94 mm, d_m 39.04 mm, 9 balls, 1797 rpm. */
 static ds_dent_params dent(const char *shape, ds_race race, double Dd, double Hd, double Hs,
@@ -210,6 +211,60 @@ static void test_envelope_bounds(const char *what, ds_dent_params p)
     ds_defect_free(d);
 }
 
+/* The kink-aware refinement (parabolic steps, maxima at the listed kinks)
+ * against the same shape with its kink list removed, which the envelope
+ * refines by Brent's method at every node; and the nodes where the ball
+ * rests on the exit crest against the analytic chord H_s - sag(s_s - s). */
+static void test_kinks_against_brent(const char *what, ds_dent_params p)
+{
+    ds_geometry g = fixture_geometry_6205();
+    double R = g.ball_radius * (p.race == DS_RACE_OUTER ? 1 + g.gamma : 1 - g.gamma);
+    ds_defect_type plain = *ds_defect_type_find(p.shape);
+    plain.kinks = NULL;
+    ds_envelope tk, tb;
+    ds_error err;
+    char name[200];
+    int ok = ds_envelope_tabulate(&tk, ds_defect_type_find(p.shape), &p, R, &err) == DS_OK &&
+             ds_envelope_tabulate(&tb, &plain, &p, R, &err) == DS_OK;
+    snprintf(name, sizeof name, "%s: the table is built with and without the kink list", what);
+    check_true(name, ok && tk.n == tb.n && tk.h == tb.h);
+    if (!ok)
+        return;
+    double below = 0.0, diff = 0.0, crest = 0.0, brent_crest = 0.0;
+    long on_crest = 0;
+    double Hs = p.shoulder_height, ss = p.shoulder_location;
+    for (size_t i = 0; i < tk.n; i++) {
+        below = fmax(below, tb.e[i] - tk.e[i]);
+        diff = fmax(diff, fabs(tb.e[i] - tk.e[i]));
+        double u = ss - tk.s[i];
+        if (Hs > 0 && fabs(u) <= 50e-6) { /* the ball on the crest: its slope < H_s/l_s */
+            double chord = Hs - u * u / (R + sqrt(R * R - u * u));
+            crest = fmax(crest, fabs(tk.e[i] - chord));
+            brent_crest = fmax(brent_crest, chord - tb.e[i]);
+            on_crest++;
+        }
+    }
+    printf("      %s: kink-aware vs Brent table: max |diff| %.3g m, kink-aware lower by at most "
+           "%.3g m; on the crest (%ld nodes) |e - chord| <= %.3g m, Brent below the chord by "
+           "up to %.3g m\n", what, diff, below, on_crest, crest, brent_crest);
+    snprintf(name, sizeof name,
+             "%s: the kink-aware table is nowhere below the Brent-refined one by more than 1e-16 m",
+             what);
+    check_abs(name, below, 0.0, 1e-16);
+    snprintf(name, sizeof name,
+             "%s: the kink-aware and Brent-refined tables differ by less than the grid error "
+             "bound %.3g m", what, tk.error);
+    check_abs(name, diff, 0.0, tk.error);
+    if (Hs > 0) {
+        snprintf(name, sizeof name,
+                 "%s: where the ball rests on the exit crest the table is the chord H_s - "
+                 "sag(s_s - s) to 1e-20 m", what);
+        check_true(name, on_crest > 100 && crest <= 1e-20);
+    }
+    ds_envelope_free(&tk);
+    ds_envelope_free(&tb);
+}
+
 static void test_flat_without_shoulder(void)
 {
     ds_defect *d = make(dent("dent", DS_RACE_OUTER, 0.3e-3, 5e-6, 0, 0, 0, true));
@@ -309,6 +364,19 @@ int main(void)
                          dent("dent", DS_RACE_INNER, 0.3e-3, 5e-6, 1e-6, 0.17e-3, 30e-6, true));
     test_envelope_bounds("rectangular spall",
                          dent("rectangular", DS_RACE_OUTER, 0.3e-3, 5e-6, 0, 0, 0, true));
+    test_envelope_bounds("deep dent",
+                         dent("dent", DS_RACE_OUTER, 0.3e-3, 50e-6, 1e-6, 0.17e-3, 30e-6, true));
+    test_envelope_bounds("no-shoulder dent",
+                         dent("dent", DS_RACE_OUTER, 0.3e-3, 5e-6, 0, 0, 0, true));
+    test_kinks_against_brent("default dent", default_dent());
+    test_kinks_against_brent("inner-race dent",
+                             dent("dent", DS_RACE_INNER, 0.3e-3, 5e-6, 1e-6, 0.17e-3, 30e-6, true));
+    test_kinks_against_brent("deep dent",
+                             dent("dent", DS_RACE_OUTER, 0.3e-3, 50e-6, 1e-6, 0.17e-3, 30e-6, true));
+    test_kinks_against_brent("no-shoulder dent",
+                             dent("dent", DS_RACE_OUTER, 0.3e-3, 5e-6, 0, 0, 0, true));
+    test_kinks_against_brent("rectangular spall",
+                             dent("rectangular", DS_RACE_OUTER, 0.3e-3, 5e-6, 0, 0, 0, true));
     test_flat_without_shoulder();
     test_envelope_off();
     test_rectangular();

@@ -28,6 +28,67 @@ static void expect_error(const char *name, ds_dent_params p, const char *k1, con
     ds_defect_free(d);
 }
 
+/* A shape's kink list is complete and real: sampled every narrowest/40000,
+ * the second difference of z stays within the shape's curvature bound
+ * wherever no listed kink lies within one sample (a missing kink would
+ * show as a spike), and exceeds twice the bound across every listed kink
+ * (each is a true corner or step). */
+static void check_kinks(const char *what, ds_dent_params p)
+{
+    const ds_defect_type *t = ds_defect_type_find(p.shape);
+    double v[16];
+    size_t n = t->kinks ? t->kinks(&p, v, 16) : 0;
+    char name[200];
+    snprintf(name, sizeof name, "%s: the shape lists its kinks", what);
+    check_true(name, n > 0 && n <= 16);
+    double kappa = t->curvature ? t->curvature(&p) : 0.0;
+    double ext = t->extent(&p), dl = t->narrowest(&p) / 40000.0;
+    long m = (long)ceil(1.01 * ext / dl), spikes = 0;
+    double worst = 0.0;
+    double zl = t->profile(&p, (double)(-m - 1) * dl), zc = t->profile(&p, (double)(-m) * dl);
+    for (long k = -m; k <= m; k++) {
+        double x = (double)k * dl, zr = t->profile(&p, x + dl);
+        bool near = false;
+        for (size_t i = 0; i < n; i++)
+            near = near || (v[i] >= x - dl && v[i] <= x + dl);
+        double d2 = fabs(zr - 2.0 * zc + zl) / (dl * dl);
+        if (!near) {
+            worst = fmax(worst, d2);
+            if (d2 > 1.01 * kappa + 1e-3)
+                spikes++;
+        }
+        zl = zc;
+        zc = zr;
+    }
+    snprintf(name, sizeof name,
+             "%s: away from the listed kinks |z''| stays within the curvature bound %.4g 1/m "
+             "(worst %.4g 1/m)", what, kappa, worst);
+    check_int(name, spikes, 0);
+    /* Realness: the one-sided slopes (second-order one-sided differences,
+     * error ~ dk^2 |z'''|) jump across the kink by far more than across
+     * points ten steps to either side. */
+    long real = 0;
+    double dk = dl / 10.0;
+    for (size_t i = 0; i < n; i++) {
+        double jump[3];
+        for (int w = -1; w <= 1; w++) {
+            double c = v[i] + (double)w * 10.0 * dk, z0 = t->profile(&p, c);
+            double left = (3.0 * z0 - 4.0 * t->profile(&p, c - dk) + t->profile(&p, c - 2.0 * dk)) /
+                          (2.0 * dk);
+            double right = (-3.0 * z0 + 4.0 * t->profile(&p, c + dk) - t->profile(&p, c + 2.0 * dk)) /
+                           (2.0 * dk);
+            jump[w + 1] = fabs(right - left);
+        }
+        if (jump[1] > 100.0 * fmax(jump[0], jump[2]))
+            real++;
+        else
+            printf("      %s: kink at %.6g m: slope jump %.3g, beside it %.3g and %.3g\n", what,
+                   v[i], jump[1], jump[0], jump[2]);
+    }
+    snprintf(name, sizeof name, "%s: z bends or steps at each of its %zu listed kinks", what, n);
+    check_int(name, real, (long)n);
+}
+
 int main(void)
 {
     ds_geometry g = fixture_geometry_6205();
@@ -129,5 +190,12 @@ int main(void)
     d = ds_defect_alloc(&p, &g, &err);
     check_true("a dent just under half the ball spacing arc is accepted", d != NULL);
     ds_defect_free(d);
+    check_kinks("default dent", dent("dent", 1e-6));
+    check_kinks("no-shoulder dent", dent("dent", 0.0));
+    ds_dent_params rim = dent("dent", 2e-6);
+    rim.shoulder_location = 0.15e-3; /* crest on the rim */
+    rim.shoulder_width = 10e-6;
+    check_kinks("dent with its crest on the rim", rim);
+    check_kinks("rectangular spall", dent("rectangular", 0.0));
     return check_summary();
 }

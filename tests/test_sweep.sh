@@ -72,17 +72,21 @@ expect_fail "a bad spec is refused" 2 "count" -- sweep --vary dent.depth=1um:2um
 expect_fail "no --vary is refused" 2 "--vary" -- sweep -o "$W/c"
 
 # ---- interrupted by SIGINT, then by SIGKILL, then resumed ----------------------
+# 16 cases of 1 s: long enough (tens of ms each) that the signals arrive
+# while the sweep is still running, however fast a case becomes.
+NI=16
 IGRID=(--vary dent.shoulder_height=0,1um,2um,3um --vary operation.speed=1200rpm,1800rpm
-       --set simulation.duration=0.25 --set simulation.settle_time=0.02 --no-plots)
+       --vary dent.depth=5um,10um
+       --set simulation.duration=1 --set simulation.settle_time=0.02 --no-plots)
 "$DENTSIM" sweep "${IGRID[@]}" -j 1 -o "$W/ref" >/dev/null 2>&1
 # wait_rows DIR N: until N cases are done (row.csv written), at most ~20 s
-wait_rows() { for _ in $(seq 200); do
-  [ "$(ls "$1"/cases/*/row.csv 2>/dev/null | wc -l)" -ge "$2" ] && return 0; sleep 0.1; done; return 1; }
+wait_rows() { for _ in $(seq 1000); do
+  [ "$(ls "$1"/cases/*/row.csv 2>/dev/null | wc -l)" -ge "$2" ] && return 0; sleep 0.02; done; return 1; }
 "$DENTSIM" sweep "${IGRID[@]}" -j 1 -o "$W/int" >/dev/null 2>&1 &
 pid=$!; wait_rows "$W/int" 2; kill -INT $pid; wait $pid; rc=$?
 done_int=$(($(wc -l < "$W/int/results.csv") - 1))
-[ $rc -eq 130 ] && [ "$done_int" -ge 2 ] && [ "$done_int" -lt 8 ] \
-  && ok "SIGINT stops the sweep with exit 130 and $done_int of 8 rows written" \
+[ $rc -eq 130 ] && [ "$done_int" -ge 2 ] && [ "$done_int" -lt $NI ] \
+  && ok "SIGINT stops the sweep with exit 130 and $done_int of $NI rows written" \
   || fail "SIGINT: exit $rc, $done_int rows"
 "$DENTSIM" sweep "${IGRID[@]}" -j 2 -o "$W/int" >/dev/null 2>&1 &
 pid=$!; wait_rows "$W/int" $((done_int + 2)); kill -KILL $pid; wait $pid 2>/dev/null
@@ -96,21 +100,22 @@ assert len(ids) == len(set(ids)), "duplicate"
 EOF
 out=$("$DENTSIM" sweep "${IGRID[@]}" -j 2 -o "$W/int" 2>&1)
 computed=$(printf '%s' "$out" | sed -n 's/.*(\([0-9]*\) computed.*/\1/p')
-[ "$computed" = $((8 - done_kill)) ] && ok "the resume computes only the $computed cases not done" \
-  || fail "resume computed '$computed', want $((8 - done_kill)) ($out)"
+[ "$computed" = $((NI - done_kill)) ] && ok "the resume computes only the $computed cases not done" \
+  || fail "resume computed '$computed', want $((NI - done_kill)) ($out)"
 if cmp -s <(nowall "$W/int/results.csv") <(nowall "$W/ref/results.csv"); then
   ok "interrupted and resumed sweep equals the uninterrupted one, one row per case"
 else fail "resumed sweep differs"; diff <(nowall "$W/int/results.csv") <(nowall "$W/ref/results.csv") | head; fi
 
 # ---- physics: the largest ball force grows with shoulder height -----------------
-"$PYTHON" - "$W/ref/results.csv" <<'EOF' && ok "largest ball force grows with shoulder height at both speeds" || fail "ball force vs shoulder height"
+"$PYTHON" - "$W/ref/results.csv" <<'EOF' && ok "largest ball force grows with shoulder height at both speeds and depths" || fail "ball force vs shoulder height"
 import csv, sys
 r = list(csv.DictReader(open(sys.argv[1])))
-for sp in sorted({x['operation.speed'] for x in r}):
-    f = [float(x['max_ball_force']) for x in r if x['operation.speed'] == sp]
-    h = [float(x['dent.shoulder_height']) for x in r if x['operation.speed'] == sp]
-    assert h == sorted(h)
-    print("  speed", sp, "force", f)
+for key in sorted({(x['operation.speed'], x['dent.depth']) for x in r}):
+    sel = sorted((x for x in r if (x['operation.speed'], x['dent.depth']) == key),
+                 key=lambda x: float(x['dent.shoulder_height']))
+    f = [float(x['max_ball_force']) for x in sel]
+    assert len(f) == 4, key
+    print("  speed, depth", key, "force", f)
     assert all(b > a * (1 + 1e-4) for a, b in zip(f, f[1:])), f
 EOF
 

@@ -26,8 +26,13 @@
  * (so s = 0 is a node), and at most DS_DEFECT_GRID_MAX nodes (h grows if
  * the cap binds).  Each node value is the exact maximum: the flat race
  * outside the support contributes -sag(distance to the nearest flat point)
- * in closed form; support points contribute from a scan of the grid,
- * refined by Brent's method (GSL) around the best node.
+ * in closed form; support points contribute from the grid (the best node
+ * of every row by divide and conquer on the monotone contact point) and,
+ * exactly, from the kinks a shape lists (ds_defect_type.kinks); the winner
+ * is refined with the profile evaluated directly: by parabolic steps inside
+ * its smooth piece until they promise less than 1e-6 h^2 kappa / 8 (kappa
+ * below) when the shape lists its kinks, by Brent's method (GSL) over the
+ * best node's two cells otherwise.
  *
  * Interpolation (GSL linear, index computed directly; the table is immutable
  * and shared by threads) errs by at most
@@ -48,6 +53,7 @@
 #define DENTSIM_DEFECT_H
 
 #include <stdbool.h>
+#include <stddef.h>
 #include "dentsim/bearing.h"
 #include "dentsim/config.h"
 #include "dentsim/status.h"
@@ -71,6 +77,14 @@ typedef struct ds_defect_type {
     /* Largest |z''| where the profile is smooth, 1/m (for the grid error
      * bound); NULL: 0. */
     double (*curvature)(const ds_dent_params *p);
+    /* Optional: the points where z or z' is discontinuous (crests, rims,
+     * the edges of the support, any cusp), m.  Writes min(count, cap) of
+     * them to v (any order) and returns count.  The shape promises that z
+     * is smooth (twice differentiable, |z''| <= curvature) between
+     * consecutive listed points, so the envelope takes the maximum at each
+     * listed point exactly and refines elsewhere by parabolic steps.  NULL:
+     * unknown, every node is refined by Brent's method. */
+    size_t (*kinks)(const ds_dent_params *p, double *v, size_t cap);
 } ds_defect_type;
 
 /* Grid rule of the envelope table (see above). */

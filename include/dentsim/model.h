@@ -21,6 +21,7 @@
 #include "dentsim/config.h"
 #include "dentsim/defect.h"
 #include "dentsim/status.h"
+#include "dentsim/trig.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -48,9 +49,14 @@ typedef struct ds_system {
     ds_defect *defects[DS_MAX_DENTS]; /* owned; "none" shapes are dropped */
     double defect_radius[DS_MAX_DENTS]; /* R of each defect's race, m */
     double defect_alpha[DS_MAX_DENTS];  /* zone half-angle zone/R, rad */
+    int defect_reach[DS_MAX_DENTS];     /* neighbours each side of the ball nearest a
+                                           defect that may be in its zone: the i-th is
+                                           >= (i - 1/2) 2 pi/Z away */
+    double angle_j[DS_MAX_BALLS];     /* 2 pi j/Z, rad */
     double cos_j[DS_MAX_BALLS];       /* cos(2 pi j/Z) */
     double sin_j[DS_MAX_BALLS];       /* sin(2 pi j/Z) */
     ds_slip_table slip;
+    ds_trig_table trig;               /* cos/sin table of the cage angle */
 } ds_system;
 
 /* Build the contact system of cfg: geometry, Hertz stiffness, defects with

@@ -14,6 +14,11 @@
  * no later than the next entry of a ball into a zone; inside a zone the step
  * is capped to DS_SIM_STEP_FRACTION of the time a ball takes to cross the
  * defect's narrowest feature.  Elsewhere the error control alone decides.
+ * The step size follows a PI controller on GSL's scaled error levels
+ * (src/solve/integrate.c).  The fraction is 1/2: the error control, not the
+ * cap, sets most steps in a zone (measured on the default case: fraction
+ * 1/4 -> 212k evaluations, 1/2 -> 190k, 1 -> 183k, with RMS, peak and
+ * kurtosis of ax unchanged to 1e-6 against a rk8pd rtol 1e-11 reference).
  */
 #ifndef DENTSIM_SIM_H
 #define DENTSIM_SIM_H
@@ -27,7 +32,7 @@
 extern "C" {
 #endif
 
-#define DS_SIM_STEP_FRACTION 0.25
+#define DS_SIM_STEP_FRACTION 0.5
 
 /* Called for every output sample k at time t (s, from the start of the
  * simulation, settle included) with the model's output columns and, when

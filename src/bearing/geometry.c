@@ -1,6 +1,7 @@
 /* geometry.c — bearing geometry, ball angles and characteristic frequencies
  * (MODEL.md §2; see dentsim/bearing.h). */
 #include "dentsim/bearing.h"
+#include "dentsim/trig.h"
 
 #include <gsl/gsl_math.h> /* M_PI */
 #include <math.h>
@@ -38,11 +39,5 @@ double ds_geometry_ball_angle(const ds_geometry *g, double cage_angle, int j, do
     return cage_angle + g->cage_speed * t + 2.0 * M_PI * (double)j / (double)g->balls;
 }
 
-double ds_angle_wrap(double a)
-{
-    double w = fmod(a + M_PI, 2.0 * M_PI); /* in (-2 pi, 2 pi) */
-    if (w < 0.0)
-        w += 2.0 * M_PI;                   /* in [0, 2 pi) */
-    w -= M_PI;                             /* in [-pi, pi) */
-    return w == -M_PI ? M_PI : w;
-}
+/* The reduction itself lives in dentsim/trig.h, inline for the force loop. */
+double ds_angle_wrap(double a) { return ds_trig_wrap(a); }

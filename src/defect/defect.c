@@ -82,18 +82,17 @@ static int setup(ds_defect *d, const ds_dent_params *p, const ds_geometry *g, ds
     d->narrowest = d->type->narrowest(p);
     if (ds_defect_is_none(d))
         return DS_OK;
-    double h0;
-    d->zone = p->ball_envelope ? ds_envelope_zone(d->type, p, d->rolling_radius, &h0)
-                               : d->type->extent(p);
-    if ((st = check_size(d, g->balls, err)))
-        return st;
-    if (!p->ball_envelope)
-        return DS_OK;
+    if (!p->ball_envelope) {
+        d->zone = d->type->extent(p);
+        return check_size(d, g->balls, err);
+    }
+    /* The table is cheap (a few ms) and bounded in size (DS_DEFECT_GRID_MAX
+     * nodes), so the size check can use its exact half-width. */
     if ((st = ds_envelope_tabulate(&d->env, d->type, p, d->rolling_radius, err)))
         return st;
     d->table = true;
-    d->zone = d->env.zone; /* the table's exact half-width */
-    return DS_OK;
+    d->zone = d->env.zone;
+    return check_size(d, g->balls, err);
 }
 
 ds_defect *ds_defect_alloc(const ds_dent_params *p, const ds_geometry *g, ds_error *err)

@@ -38,9 +38,38 @@ static double dent_profile(const ds_dent_params *p, double s)
     double z = 0.0;
     if (as <= a)
         z = -p->depth * cos(M_PI * as / (2.0 * a));
-    if (has_shoulder(p) && as <= dent_extent(p))
-        z += p->shoulder_height * exp(-fabs(as - p->shoulder_location) / p->shoulder_width);
-    return z;
+    if (!has_shoulder(p))
+        return z;
+    /* The shoulder counts where as <= dent_extent(p).  Its logarithm is
+     * only taken near the cut: exp is monotone, so beyond the crest
+     * H_s exp(-(as - s_s)/l_s) above (below) the tail by a relative 1e-6
+     * puts as inside (outside) by l_s 1e-6, far more than the rounding of
+     * either side; the decision, hence z, is the same as with the plain
+     * comparison. */
+    double zs = p->shoulder_height * exp(-fabs(as - p->shoulder_location) / p->shoulder_width);
+    bool inside = as <= p->shoulder_location || zs >= DS_DENT_TAIL * (1.0 + 1e-6) ||
+                  (zs > DS_DENT_TAIL * (1.0 - 1e-6) && as <= dent_extent(p));
+    return inside ? z + zs : z;
+}
+
+/* Kinks: the dent's rim +-a (slope jump of the cosine), and with a
+ * shoulder its crests +-s_s (cusps of exp(-|.|)), the centre (|s| makes
+ * the inner tails meet at an angle) and the tail cut +-extent (z steps by
+ * 1e-12 m to 0). */
+static size_t dent_kinks(const ds_dent_params *p, double *v, size_t cap)
+{
+    double a = 0.5 * p->diameter;
+    double pts[7] = {-a, a};
+    size_t n = 2;
+    if (has_shoulder(p)) {
+        double e = dent_extent(p);
+        double more[5] = {0.0, -p->shoulder_location, p->shoulder_location, -e, e};
+        for (size_t i = 0; i < 5; i++)
+            pts[n++] = more[i];
+    }
+    for (size_t i = 0; i < n && i < cap; i++)
+        v[i] = pts[i];
+    return n;
 }
 
 static double dent_narrowest(const ds_dent_params *p)
@@ -95,4 +124,5 @@ const ds_defect_type ds_shape_dent = {
     .narrowest = dent_narrowest,
     .validate = dent_validate,
     .curvature = dent_curvature,
+    .kinks = dent_kinks,
 };

@@ -19,6 +19,17 @@ static double rect_profile(const ds_dent_params *p, double s)
 
 static double rect_extent(const ds_dent_params *p) { return 0.5 * p->diameter; }
 
+/* Kinks: the two edges +-a, where z steps between -H_d and 0. */
+static size_t rect_kinks(const ds_dent_params *p, double *v, size_t cap)
+{
+    double a = 0.5 * p->diameter;
+    if (cap > 0)
+        v[0] = -a;
+    if (cap > 1)
+        v[1] = a;
+    return 2;
+}
+
 static double rect_narrowest(const ds_dent_params *p) { return p->diameter; }
 
 static int rect_validate(const ds_dent_params *p, double race_radius, ds_error *err)
@@ -35,4 +46,5 @@ const ds_defect_type ds_shape_rectangular = {
     .narrowest = rect_narrowest,
     .validate = rect_validate,
     .curvature = NULL, /* z'' = 0 where smooth; the edges are covered by the kink estimate */
+    .kinks = rect_kinks,
 };

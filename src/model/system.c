@@ -19,8 +19,10 @@ int ds_system_init(ds_system *s, const ds_config *cfg, ds_error *err)
     if (st)
         return st;
     int z = s->geo.balls;
+    ds_trig_init(&s->trig);
     for (int j = 0; j < z; j++) {
         double a = 2.0 * M_PI * j / z;
+        s->angle_j[j] = a;
         s->cos_j[j] = cos(a);
         s->sin_j[j] = sin(a);
     }
@@ -36,6 +38,8 @@ int ds_system_init(ds_system *s, const ds_config *cfg, ds_error *err)
         }
         s->defect_radius[s->n_defects] = ds_defect_race_radius(d);
         s->defect_alpha[s->n_defects] = ds_defect_zone(d) / ds_defect_race_radius(d);
+        s->defect_reach[s->n_defects] =
+            (int)floor(s->defect_alpha[s->n_defects] * z / (2.0 * M_PI) + 0.5);
         s->defects[s->n_defects++] = d;
     }
     st = ds_slip_table_init(&s->slip, &s->geo, &cfg->simulation, err);
@@ -71,7 +75,7 @@ double ds_system_ball_angle(const ds_system *s, int j, double t)
  * wrapped angle `base` of ball 0 (slip-free) and the ball's slip offset. */
 static inline double system_psi(const ds_system *s, double base, int j, double slip)
 {
-    double psi = base + 2.0 * M_PI * j / s->geo.balls + slip;
+    double psi = base + s->angle_j[j] + slip;
     if (psi > M_PI)
         psi -= 2.0 * M_PI;
     if (psi <= -M_PI) /* only reachable with slip */
@@ -79,42 +83,82 @@ static inline double system_psi(const ds_system *s, double base, int j, double s
     return psi;
 }
 
-/* The hot path of every simulation (about 10^6 calls per simulated
- * second): one sincos per call, each ball by rotation, and an fmod per
- * defect rather than per ball; the envelope is looked up only for balls
- * inside a defect zone. */
+/* Add defect k's envelope to the approaches of the balls inside its zone.
+ * Without slip only the ball nearest the defect and defect_reach[k]
+ * neighbours each side can be inside (|psi| of the i-th neighbour is at
+ * least (i - 1/2) spacing), so the others are not looked at; with slip every
+ * ball is tested at its own offset. */
+static void system_add_defect(const ds_system *s, int k, double base, const double *slip,
+                              double *delta)
+{
+    const int z = s->geo.balls;
+    const double alpha = s->defect_alpha[k], radius = s->defect_radius[k];
+    const ds_defect *d = s->defects[k];
+    int reach = s->defect_reach[k];
+    if (slip || 2 * reach + 1 >= z) {
+        for (int j = 0; j < z; j++) {
+            double psi = system_psi(s, base, j, slip ? slip[j] : 0.0);
+            if (fabs(psi) <= alpha)
+                delta[j] += ds_defect_eval(d, radius * psi);
+        }
+        return;
+    }
+    /* base in (-pi, pi]: u + z > 0, so the cast rounds to nearest. */
+    double u = -base * z / (2.0 * M_PI);
+    int nearest = (int)(u + z + 0.5);
+    for (int i = -reach; i <= reach; i++) {
+        int j = nearest + i; /* in [z/2 - reach, 3z/2 + reach], reach < z/2 */
+        j = j >= 2 * z ? j - 2 * z : j >= z ? j - z : j;
+        double psi = system_psi(s, base, j, 0.0);
+        if (fabs(psi) <= alpha)
+            delta[j] += ds_defect_eval(d, radius * psi);
+    }
+}
+
+/* The hot path of every simulation (about 2.4 x 10^5 calls per simulated
+ * second): one cheap angle reduction and one table sincos per call; the sums
+ * are taken in the cage frame, where ball j sits at the fixed angle 2 pi j/Z
+ * (plus its slip), and rotated back once:
+ *   X cos phi_j + Y sin phi_j = A cos a_j + B sin a_j,
+ *   A = X cos c + Y sin c,  B = Y cos c - X sin c   (c the cage angle, a_j = phi_j - c)
+ *   f_x = cos c F_a - sin c F_b,  f_y = sin c F_a + cos c F_b,  F_a,b = sum_j Q_j (cos, sin) a_j
+ * Per defect only the balls that can be inside its zone are looked at. */
 void ds_system_forces(const ds_system *s, double t, double x, double y, double *fx,
                       double *fy, double *q)
 {
     const int z = s->geo.balls;
-    double cage = s->phi0 + s->geo.cage_speed * t;
-    double cc = cos(cage), sc = sin(cage);
-    double base[DS_MAX_DENTS];
+    double cage = ds_trig_wrap(s->phi0 + s->geo.cage_speed * t);
+    double cc, sc;
+    ds_trig_sincos(&s->trig, cage, &cc, &sc);
+    const double *ca = s->cos_j, *sa = s->sin_j; /* ball directions in the cage frame */
+    double cs_slip[DS_MAX_BALLS], sn_slip[DS_MAX_BALLS], slip[DS_MAX_BALLS];
+    if (s->slip.offset) {
+        for (int j = 0; j < z; j++) {
+            slip[j] = ds_slip_offset(&s->slip, &s->geo, s->phi0, j, t);
+            double ce = cos(slip[j]), se = sin(slip[j]);
+            cs_slip[j] = s->cos_j[j] * ce - s->sin_j[j] * se;
+            sn_slip[j] = s->sin_j[j] * ce + s->cos_j[j] * se;
+        }
+        ca = cs_slip;
+        sa = sn_slip;
+    }
+    const double A = x * cc + y * sc, B = y * cc - x * sc;
+    double delta[DS_MAX_BALLS];
+    for (int j = 0; j < z; j++)
+        delta[j] = A * ca[j] + B * sa[j] - s->half_clearance;
     for (int k = 0; k < s->n_defects; k++)
-        base[k] = ds_angle_wrap(cage - ds_defect_angle(s->defects[k], t));
-    double sx = 0.0, sy = 0.0;
+        system_add_defect(s, k, ds_trig_wrap(cage - ds_defect_angle(s->defects[k], t)),
+                          s->slip.offset ? slip : NULL, delta);
+    double fa = 0.0, fb = 0.0;
     for (int j = 0; j < z; j++) {
-        double c = cc * s->cos_j[j] - sc * s->sin_j[j];
-        double sn = sc * s->cos_j[j] + cc * s->sin_j[j];
-        double slip = 0.0;
-        if (s->slip.offset) {
-            slip = ds_slip_offset(&s->slip, &s->geo, s->phi0, j, t);
-            double cs = cos(slip), ss = sin(slip), c0 = c;
-            c = c0 * cs - sn * ss;
-            sn = sn * cs + c0 * ss;
-        }
-        double delta = x * c + y * sn - s->half_clearance;
-        for (int k = 0; k < s->n_defects; k++) {
-            double psi = system_psi(s, base[k], j, slip);
-            if (fabs(psi) <= s->defect_alpha[k])
-                delta += ds_defect_eval(s->defects[k], s->defect_radius[k] * psi);
-        }
-        double qj = delta > 0.0 ? s->stiffness * delta * sqrt(delta) : 0.0;
+        double dj = delta[j], qj = 0.0;
+        if (dj > 0.0)
+            qj = s->stiffness * dj * sqrt(dj);
         if (q)
             q[j] = qj;
-        sx += qj * c;
-        sy += qj * sn;
+        fa += qj * ca[j];
+        fb += qj * sa[j];
     }
-    *fx = sx;
-    *fy = sy;
+    *fx = cc * fa - sc * fb;
+    *fy = sc * fa + cc * fb;
 }

@@ -8,19 +8,29 @@
 #include "dentsim/matfile.h"
 #include "dentsim/plot.h"
 #include "dentsim/signal.h"
+#include "dentsim/sim.h"
 #include "run_internal.h"
+#include "signal/signal_internal.h"
 
-/* Grow-on-demand array of doubles. */
-static int vec_push(ds_vec *v, double x)
+/* Make room for at least cap doubles in v (contents kept). */
+static int vec_reserve(ds_vec *v, size_t cap)
 {
-    if (v->n == v->cap) {
-        size_t cap = v->cap ? 2 * v->cap : 4096;
-        double *d = realloc(v->data, cap * sizeof *d);
-        if (!d)
-            return DS_ERR_NOMEM;
-        v->data = d;
-        v->cap = cap;
-    }
+    if (cap <= v->cap)
+        return DS_OK;
+    double *d = realloc(v->data, cap * sizeof *d);
+    if (!d)
+        return DS_ERR_NOMEM;
+    v->data = d;
+    v->cap = cap;
+    return DS_OK;
+}
+
+/* Append x, doubling the capacity when full.  Called once a sample per
+ * column kept: the test-and-store is all the work on the common path. */
+static inline int vec_push(ds_vec *v, double x)
+{
+    if (v->n == v->cap && vec_reserve(v, v->cap ? 2 * v->cap : 4096))
+        return DS_ERR_NOMEM;
     v->data[v->n++] = x;
     return DS_OK;
 }
@@ -73,6 +83,13 @@ void ds_run_products_init(ds_run_sink *s, const ds_config *cfg)
         s->channel_col = 2;
     s->keep_all = cfg->output.mat;
     products_passage(s, cfg->simulation.settle_time, cfg->simulation.duration, 1e-3);
+    /* The record's length is known: reserve it (a failure here only means
+     * that vec_push grows the arrays, or reports the shortage, later). */
+    long count = ds_sim_sample_count(cfg->simulation.duration, cfg->simulation.sample_rate);
+    size_t len = count > 0 ? (size_t)count : 0;
+    vec_reserve(&s->channel, len);
+    for (int i = 0; s->keep_all && i <= s->n_outputs; i++)
+        vec_reserve(&s->all[i], len);
 }
 
 int ds_run_products_sample(ds_run_sink *s, double t, const double *out)
@@ -102,8 +119,13 @@ int ds_run_products_analyse(ds_run_sink *s, const ds_config *cfg, ds_run_result 
 {
     if (s->channel.n < 64)
         return DS_OK; /* too short for spectra: statistics only */
-    int st = ds_analysis_run(&s->analysis, s->channel.data, s->channel.n,
-                             cfg->simulation.sample_rate, &res->frequencies, NULL, err);
+    /* s->moments[channel_col] were streamed (run_output) from exactly the
+     * samples in s->channel, in order: the analysis need not recompute them. */
+    ds_stats known;
+    ds_moments_stats(&s->moments[s->channel_col], &known);
+    int st = ds_analysis_run_with_stats(&s->analysis, s->channel.data, s->channel.n,
+                                        cfg->simulation.sample_rate, &res->frequencies, NULL,
+                                        &known, err);
     if (st)
         return st;
     s->have_analysis = true;

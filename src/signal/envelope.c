@@ -1,29 +1,22 @@
 /* envelope.c — squared-envelope spectrum by FFT masking of the analytic
  * signal (dentsim/signal.h; Randall & Antoni, MSSP 25 (2011) 485-520). */
-#include "dentsim/signal.h"
+#include "signal/signal_internal.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "signal/fft.h"
-
-/* |z|^2 - mean, where z is the analytic signal of x limited to bins
- * [jlo, jhi]: positive-frequency bins doubled, DC (if in band) kept once,
- * everything else zero.  Writes n values to env. */
-static int squared_envelope(double *env, const double *x, size_t n, size_t jlo, size_t jhi,
-                            ds_error *err)
+/* w->a = |z|^2 - mean (imaginary parts 0), where z is the analytic signal
+ * of the record whose DFT is X[n], limited to bins [jlo, jhi]:
+ * positive-frequency bins doubled, DC (if in band) kept once, everything
+ * else zero. */
+static int squared_envelope(ds_fft_work *w, const fftw_complex *X, size_t n, size_t jlo,
+                            size_t jhi, ds_error *err)
 {
-    fftw_complex *X = ds_fft_real_forward(x, n, err);
-    if (!X)
-        return err ? err->status : DS_ERR_NOMEM;
-    fftw_complex *Z = fftw_alloc_complex(n);
-    fftw_plan p = Z ? ds_fft_plan_c2c(n, Z, Z, FFTW_BACKWARD) : NULL;
-    if (!p) {
-        fftw_free(X);
-        fftw_free(Z);
-        return ds_error_set(err, DS_ERR_NOMEM, "envelope of %zu samples: out of memory", n);
-    }
+    int st = ds_fft_work_reserve(w, n, err);
+    if (st)
+        return st;
+    fftw_complex *Z = w->a, *z = w->b;
     memset(Z, 0, n * sizeof *Z);
     for (size_t j = jlo; j <= jhi; j++) {
         /* Nyquist (even n) and DC are their own conjugates: not doubled. */
@@ -31,25 +24,26 @@ static int squared_envelope(double *env, const double *x, size_t n, size_t jlo, 
         Z[j][0] = c * X[j][0];
         Z[j][1] = c * X[j][1];
     }
-    fftw_execute(p);
+    st = ds_fft_c2c(w, n, FFTW_BACKWARD, Z, z, err);
+    if (st)
+        return st;
+    fftw_complex *env = w->a; /* Z is no longer needed */
     double mean = 0.0, scale = 1.0 / ((double)n * (double)n);
     for (size_t k = 0; k < n; k++) {
-        env[k] = (Z[k][0] * Z[k][0] + Z[k][1] * Z[k][1]) * scale;
-        mean += env[k];
+        env[k][0] = (z[k][0] * z[k][0] + z[k][1] * z[k][1]) * scale;
+        env[k][1] = 0.0;
+        mean += env[k][0];
     }
     mean /= (double)n;
     for (size_t k = 0; k < n; k++)
-        env[k] -= mean;
-    ds_fft_destroy(p);
-    fftw_free(Z);
-    fftw_free(X);
+        env[k][0] -= mean;
     return DS_OK;
 }
 
-int ds_envelope_spectrum(ds_spectrum *s, const double *x, size_t n, double fs, double lo_hz,
-                         double hi_hz, ds_error *err)
+/* The band [lo_hz, hi_hz] as bins [*a, *b] of an n-sample record at fs. */
+static int band_bins(size_t n, double fs, double lo_hz, double hi_hz, size_t *a, size_t *b,
+                     ds_error *err)
 {
-    memset(s, 0, sizeof *s);
     int st = ds_fft_check_length(n, "envelope spectrum", err);
     if (st)
         return st;
@@ -58,19 +52,49 @@ int ds_envelope_spectrum(ds_spectrum *s, const double *x, size_t n, double fs, d
                             "envelope band %g:%g Hz; need 0 <= lo < hi <= fs/2 = %g Hz", lo_hz,
                             hi_hz, fs / 2.0);
     double df = fs / (double)n;
-    double a = ceil(lo_hz / df), b = floor(hi_hz / df);
-    if (b > (double)(n / 2))
-        b = (double)(n / 2);
-    if (b < a)
+    double ja = ceil(lo_hz / df), jb = floor(hi_hz / df);
+    if (jb > (double)(n / 2))
+        jb = (double)(n / 2);
+    if (jb < ja)
         return ds_error_set(err, DS_ERR_INPUT,
                             "envelope band %g:%g Hz holds no frequency bin (bin spacing %g Hz)",
                             lo_hz, hi_hz, df);
-    double *env = malloc(n * sizeof *env);
-    if (!env)
-        return ds_error_set(err, DS_ERR_NOMEM, "envelope of %zu samples: out of memory", n);
-    st = squared_envelope(env, x, n, (size_t)a, (size_t)b, err);
-    if (st == DS_OK)
-        st = ds_spectrum_amplitude(s, env, n, fs, 0, 0.0, err);
-    free(env);
+    *a = (size_t)ja;
+    *b = (size_t)jb;
+    return DS_OK;
+}
+
+int ds_envelope_from_dft(ds_spectrum *s, ds_fft_work *w, const fftw_complex *X, size_t n,
+                         double fs, double lo_hz, double hi_hz, ds_error *err)
+{
+    memset(s, 0, sizeof *s);
+    size_t a, b;
+    int st = band_bins(n, fs, lo_hz, hi_hz, &a, &b, err);
+    if (!st)
+        st = squared_envelope(w, X, n, a, b, err);
+    if (!st)
+        st = ds_fft_c2c(w, n, FFTW_FORWARD, w->a, w->b, err);
+    if (!st)
+        st = ds_spectrum_from_dft(s, w->b, n, fs, err);
+    return st;
+}
+
+int ds_envelope_spectrum(ds_spectrum *s, const double *x, size_t n, double fs, double lo_hz,
+                         double hi_hz, ds_error *err)
+{
+    memset(s, 0, sizeof *s);
+    size_t a, b;
+    int st = band_bins(n, fs, lo_hz, hi_hz, &a, &b, err);
+    if (st)
+        return st;
+    ds_fft_work w;
+    ds_fft_work_init(&w);
+    fftw_complex *X = fftw_alloc_complex(n);
+    st = X ? ds_fft_real_forward(&w, x, n, X, err)
+           : ds_error_set(err, DS_ERR_NOMEM, "envelope of %zu samples: out of memory", n);
+    if (!st)
+        st = ds_envelope_from_dft(s, &w, X, n, fs, lo_hz, hi_hz, err);
+    fftw_free(X);
+    ds_fft_work_free(&w);
     return st;
 }

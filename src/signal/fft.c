@@ -1,4 +1,5 @@
-/* fft.c — FFTW plans behind one mutex (see fft.h). */
+/* fft.c — FFTW plans behind one mutex, and a caller's set of plans (see
+ * fft.h). */
 #include "signal/fft.h"
 
 #include <limits.h>
@@ -7,14 +8,6 @@
 
 /* Serialises FFTW's planner across threads; see fft.h. */
 static pthread_mutex_t planner_lock = PTHREAD_MUTEX_INITIALIZER;
-
-fftw_plan ds_fft_plan_r2c(size_t n, double *in, fftw_complex *out)
-{
-    pthread_mutex_lock(&planner_lock);
-    fftw_plan p = fftw_plan_dft_r2c_1d((int)n, in, out, FFTW_ESTIMATE);
-    pthread_mutex_unlock(&planner_lock);
-    return p;
-}
 
 fftw_plan ds_fft_plan_c2c(size_t n, fftw_complex *in, fftw_complex *out, int sign)
 {
@@ -41,39 +34,76 @@ int ds_fft_check_length(size_t n, const char *what, ds_error *err)
     return DS_OK;
 }
 
-size_t ds_fft_good_size(size_t n)
+size_t ds_fft_pow2_size(size_t n)
 {
-    for (size_t m = n < 1 ? 1 : n;; m++) {
-        size_t r = m;
-        while (r % 2 == 0)
-            r /= 2;
-        while (r % 3 == 0)
-            r /= 3;
-        while (r % 5 == 0)
-            r /= 5;
-        while (r % 7 == 0)
-            r /= 7;
-        if (r == 1)
-            return m;
-    }
+    size_t m = 1;
+    while (m < n)
+        m *= 2;
+    return m;
 }
 
-fftw_complex *ds_fft_real_forward(const double *x, size_t n, ds_error *err)
+void ds_fft_work_init(ds_fft_work *w)
 {
-    if (ds_fft_check_length(n, "FFT", err))
-        return NULL;
-    double *in = fftw_alloc_real(n);
-    fftw_complex *out = fftw_alloc_complex(n / 2 + 1);
-    fftw_plan p = (in && out) ? ds_fft_plan_r2c(n, in, out) : NULL;
-    if (!p) {
-        fftw_free(in);
-        fftw_free(out);
-        ds_error_set(err, DS_ERR_NOMEM, "FFT of %zu samples: out of memory", n);
-        return NULL;
-    }
-    memcpy(in, x, n * sizeof *in);
+    memset(w, 0, sizeof *w);
+}
+
+void ds_fft_work_free(ds_fft_work *w)
+{
+    for (int i = 0; i < w->count; i++)
+        ds_fft_destroy(w->slot[i].plan);
+    fftw_free(w->a);
+    fftw_free(w->b);
+    ds_fft_work_init(w);
+}
+
+int ds_fft_work_reserve(ds_fft_work *w, size_t m, ds_error *err)
+{
+    if (m <= w->cap)
+        return DS_OK;
+    fftw_free(w->a);
+    fftw_free(w->b);
+    w->a = fftw_alloc_complex(m);
+    w->b = fftw_alloc_complex(m);
+    w->cap = w->a && w->b ? m : 0;
+    if (!w->cap)
+        return ds_error_set(err, DS_ERR_NOMEM, "FFT buffers of %zu points: out of memory", m);
+    return DS_OK;
+}
+
+int ds_fft_c2c(ds_fft_work *w, size_t n, int sign, fftw_complex *in, fftw_complex *out,
+               ds_error *err)
+{
+    int st = ds_fft_check_length(n, "FFT", err);
+    if (st)
+        return st;
+    for (int i = 0; i < w->count; i++)
+        if (w->slot[i].n == n && w->slot[i].sign == sign) {
+            fftw_execute_dft(w->slot[i].plan, in, out);
+            return DS_OK;
+        }
+    /* FFTW_ESTIMATE planning leaves in and out untouched. */
+    fftw_plan p = ds_fft_plan_c2c(n, in, out, sign);
+    if (!p)
+        return ds_error_set(err, DS_ERR_NOMEM, "FFT of %zu samples: FFTW cannot plan it", n);
     fftw_execute(p);
-    ds_fft_destroy(p);
-    fftw_free(in);
-    return out;
+    if (w->count < DS_FFT_PLANS_MAX)
+        w->slot[w->count++] = (struct ds_fft_slot){n, sign, p};
+    else
+        ds_fft_destroy(p);
+    return DS_OK;
+}
+
+int ds_fft_real_forward(ds_fft_work *w, const double *x, size_t n, fftw_complex *X,
+                        ds_error *err)
+{
+    int st = ds_fft_check_length(n, "FFT", err);
+    if (!st)
+        st = ds_fft_work_reserve(w, n, err);
+    if (st)
+        return st;
+    for (size_t k = 0; k < n; k++) {
+        w->a[k][0] = x[k];
+        w->a[k][1] = 0.0;
+    }
+    return ds_fft_c2c(w, n, FFTW_FORWARD, w->a, X, err);
 }

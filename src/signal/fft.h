@@ -1,11 +1,21 @@
-/* fft.h — internal: FFTW plan creation for src/signal/.
+/* fft.h — internal: FFTW plans and transforms for src/signal/.
  *
  * FFTW's planner (fftw_plan_*, fftw_destroy_plan) is not thread-safe while
- * fftw_execute is.  Every plan in the library is therefore made and
- * destroyed through these wrappers, which hold one process-wide mutex
- * (src/signal/fft.c, the only mutable shared state of the signal module).
- * Plans use FFTW_ESTIMATE: planning does not touch the arrays and results do
- * not depend on timing measurements.
+ * fftw_execute and the new-array fftw_execute_dft are.  Every plan in the
+ * library is therefore made and destroyed through these wrappers, which hold
+ * one process-wide mutex (src/signal/fft.c, the only mutable shared state of
+ * the signal module).  Plans use FFTW_ESTIMATE: planning does not touch the
+ * arrays and results do not depend on timing measurements.
+ *
+ * Cost model (callgrind, FFTW 3.3.10, n = 48 000): planning dominates a
+ * single transform.  A first out-of-place complex plan costs ~3 M
+ * instructions and executes in ~2.2 M; the real-to-complex plan of the same
+ * length costs ~46 M (FFTW's rdft2 search) and an in-place complex one
+ * 10-25 M.  Hence every transform here is complex and out-of-place, and one
+ * caller (an analysis) keeps its plans in a ds_fft_work so that each length
+ * is planned once: fftw_execute_dft lets one plan serve any pair of arrays
+ * with the alignment of those it was planned with — all arrays passed below
+ * come from fftw_alloc_complex, which guarantees it.
  */
 #ifndef DS_SIGNAL_FFT_H
 #define DS_SIGNAL_FFT_H
@@ -16,11 +26,8 @@
 
 #include "dentsim/status.h"
 
-/* Real-to-complex forward plan of length n: in[n] -> out[n/2+1].
- * NULL on failure. */
-fftw_plan ds_fft_plan_r2c(size_t n, double *in, fftw_complex *out);
-
-/* Complex plan of length n, sign FFTW_FORWARD or FFTW_BACKWARD (unnormalised). */
+/* Complex plan of length n, sign FFTW_FORWARD or FFTW_BACKWARD
+ * (unnormalised), in != out. NULL on failure. */
 fftw_plan ds_fft_plan_c2c(size_t n, fftw_complex *in, fftw_complex *out, int sign);
 
 /* Destroy a plan; NULL is a no-op. */
@@ -30,11 +37,55 @@ void ds_fft_destroy(fftw_plan p);
  * DS_ERR_INPUT naming `what`. */
 int ds_fft_check_length(size_t n, const char *what, ds_error *err);
 
-/* Smallest m >= n whose only prime factors are 2, 3, 5 and 7 (fast in FFTW). */
-size_t ds_fft_good_size(size_t n);
+/* Smallest power of two >= n (n >= 1): the lengths FFTW plans fastest. */
+size_t ds_fft_pow2_size(size_t n);
 
-/* Forward transform of the real x[n] into a new array of n/2+1 bins
- * (fftw_free it).  NULL with err filled on failure. */
-fftw_complex *ds_fft_real_forward(const double *x, size_t n, ds_error *err);
+/* ---- a caller's plans and scratch -------------------------------------- */
+
+#define DS_FFT_PLANS_MAX 16
+
+/* What one caller (an analysis) keeps for its transforms, used from one
+ * thread at a time (the set itself is not locked; only planning and
+ * destruction take the planner mutex):
+ *  - out-of-place complex plans keyed by (length, sign), made on first use;
+ *    invariant: slot[0 .. count-1] hold distinct keys and valid plans.  A
+ *    full set still transforms, with a plan made and destroyed for the call;
+ *  - two scratch arrays a, b of cap points each (fftw_alloc_complex), reused
+ *    by the steps in turn: fresh pages cost a page fault each, which for the
+ *    megabytes of an analysis is as much wall time as the arithmetic. */
+typedef struct ds_fft_work {
+    int count;
+    struct ds_fft_slot {
+        size_t n;       /* transform length, samples */
+        int sign;       /* FFTW_FORWARD or FFTW_BACKWARD */
+        fftw_plan plan; /* owned */
+    } slot[DS_FFT_PLANS_MAX];
+    fftw_complex *a, *b; /* scratch, cap values each; owned; contents belong
+                            to whichever step is running */
+    size_t cap;          /* points in a and in b */
+} ds_fft_work;
+
+/* An empty work set (no plans, no scratch). */
+void ds_fft_work_init(ds_fft_work *w);
+
+/* Destroy every plan, free the scratch and empty w. */
+void ds_fft_work_free(ds_fft_work *w);
+
+/* Make w->a and w->b hold at least m points each; their contents are lost
+ * if they have to grow.  DS_ERR_NOMEM on failure. */
+int ds_fft_work_reserve(ds_fft_work *w, size_t m, ds_error *err);
+
+/* out[k] = sum_j in[j] exp(sign 2 pi i jk/n), k = 0..n-1 (unnormalised), with
+ * w's plan for (n, sign), made on first use.  in and out: n values each,
+ * from fftw_alloc_complex (w->a, w->b or others), distinct; in is preserved.
+ * DS_ERR_NOMEM if FFTW cannot plan. */
+int ds_fft_c2c(ds_fft_work *w, size_t n, int sign, fftw_complex *in, fftw_complex *out,
+               ds_error *err);
+
+/* The DFT X_j = sum_k x_k e^{-2 pi i jk/n} of the real x[n], all n bins
+ * (X_{n-j} = conj X_j up to round-off), into X[n] (from fftw_alloc_complex,
+ * not w->a).  Uses w->a as input scratch (reserved here). */
+int ds_fft_real_forward(ds_fft_work *w, const double *x, size_t n, fftw_complex *X,
+                        ds_error *err);
 
 #endif

@@ -2,44 +2,113 @@
  * filtering (Antoni, "Fast computation of the kurtogram for the detection
  * of transient faults", MSSP 21 (2007) 108-124).
  *
- * Antoni's filter bank is replaced by exact FFT masking: the bins of a band
- * are moved to baseband (centre bin -> 0) in a buffer of m >= 2 x (band
- * bins) points whose inverse FFT is the complex envelope c, sampled at
- * m/T (T the record length) — at least twice the band width, as |c|^2 has
- * twice the band's bandwidth.  K = <|c|^4>/<|c|^2>^2 - 2 is 0 for Gaussian
- * noise and grows with impulsiveness. */
-#include "dentsim/signal.h"
+ * Antoni's filter bank is replaced by exact FFT masking: the L bins of a
+ * band are moved to baseband (centre bin -> 0) in a buffer of m points whose
+ * inverse FFT is the complex envelope c, sampled at m/T (T the record
+ * length).  K = <|c|^4>/<|c|^2>^2 - 2 is 0 for Gaussian noise and grows with
+ * impulsiveness.  |c|^2 holds frequencies up to L-1 bins and |c|^4 up to
+ * 2(L-1), so for m > 2(L-1) both sample means are the exact time averages of
+ * the band-limited envelope: K does not depend on m beyond round-off, and m
+ * is the power of two >= 2L-1: FFTW's cheapest lengths to plan and run, and
+ * rows of 3 2^k and 2^(k+2) bands share one (6 plans for 10 rows).
+ *
+ * The record's mean is removed by leaving out bin 0, which is zero in the
+ * DFT of x - mean (every other bin is the same as in the DFT of x). */
+#include "signal/signal_internal.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "signal/fft.h"
-
-/* Spectral kurtosis of bins [a, b) of the half spectrum X using buffer
- * buf[m] and its backward plan p. */
-static double band_kurtosis(const fftw_complex *X, size_t a, size_t b, fftw_complex *buf,
-                            size_t m, fftw_plan p)
+/* The buffer length for bands of at most L bins (see the file comment). */
+static size_t band_length(size_t L)
 {
-    memset(buf, 0, m * sizeof *buf);
-    size_t centre = a + (b - a) / 2;
-    for (size_t j = a; j < b; j++) {
-        size_t idx = j >= centre ? j - centre : m - (centre - j);
-        buf[idx][0] = X[j][0];
-        buf[idx][1] = X[j][1];
+    return ds_fft_pow2_size(L < 2 ? 2 : 2 * L - 1);
+}
+
+/* The FFT buffers of the bands, the scratch of the caller's work set:
+ * in = w->a holds the current band at baseband, bins [a, b) at in[0, hi)
+ * (centre bin and above) and in[m - lo, m) (below it), lo + hi = b - a, and
+ * zeros elsewhere up to cap; out = w->b receives the envelope.  in is zeroed
+ * once: bands of a row differ in width by at most one bin, so moving to the
+ * next band, or to the next row's m <= cap, clears the few entries the
+ * previous band used, not the buffer. */
+typedef struct band_buffer {
+    ds_fft_work *w; /* borrowed */
+    size_t cap;     /* in[0, cap) is zero outside the band */
+    size_t m;       /* transform length in use, <= cap */
+    size_t lo, hi;  /* extent of the band held, bins */
+} band_buffer;
+
+/* Buffers for bands of up to L bins. */
+static int buffer_init(band_buffer *bb, ds_fft_work *w, size_t L, ds_error *err)
+{
+    size_t cap = band_length(L);
+    int st = ds_fft_work_reserve(w, cap, err);
+    if (st)
+        return st;
+    memset(w->a, 0, cap * sizeof *w->a);
+    *bb = (band_buffer){w, cap, cap, 0, 0};
+    return DS_OK;
+}
+
+/* Switch to transforms of length band_length(L) <= cap: the band held is
+ * cleared, the buffer is all zero. */
+static void buffer_use(band_buffer *bb, size_t L)
+{
+    size_t m = band_length(L);
+    if (m == bb->m)
+        return;
+    fftw_complex *in = bb->w->a;
+    memset(in, 0, bb->hi * sizeof *in);
+    memset(in + (bb->m - bb->lo), 0, bb->lo * sizeof *in);
+    bb->m = m;
+    bb->lo = bb->hi = 0;
+}
+
+/* Load bins [a, b) of X (b - a <= m) with bin 0 as 0: the mean removed. */
+static void buffer_load(band_buffer *bb, const fftw_complex *X, size_t a, size_t b)
+{
+    size_t m = bb->m, centre = a + (b - a) / 2, lo = centre - a, hi = b - centre;
+    fftw_complex *in = bb->w->a;
+    if (bb->hi > hi)
+        memset(in + hi, 0, (bb->hi - hi) * sizeof *in);
+    if (bb->lo > lo)
+        memset(in + (m - bb->lo), 0, (bb->lo - lo) * sizeof *in);
+    memcpy(in, X + centre, hi * sizeof *in);           /* bins centre .. b-1 */
+    memcpy(in + (m - lo), X + a, lo * sizeof *in);     /* bins a .. centre-1 */
+    if (a == 0) {                                      /* bin 0 sits at m - lo */
+        size_t dc = lo > 0 ? m - lo : 0;
+        in[dc][0] = in[dc][1] = 0.0;
     }
-    fftw_execute(p);
+    bb->lo = lo;
+    bb->hi = hi;
+}
+
+/* Spectral kurtosis of bins [a, b) of the DFT X (2(b-a)-1 <= bb->m). */
+static int band_kurtosis(band_buffer *bb, const fftw_complex *X, size_t a, size_t b, double *K,
+                         ds_error *err)
+{
+    buffer_load(bb, X, a, b);
+    size_t m = bb->m;
+    int st = ds_fft_c2c(bb->w, m, FFTW_BACKWARD, bb->w->a, bb->w->b, err);
+    if (st)
+        return st;
+    const fftw_complex *c = bb->w->b;
     double s2 = 0.0, s4 = 0.0;
     for (size_t k = 0; k < m; k++) {
-        double e = buf[k][0] * buf[k][0] + buf[k][1] * buf[k][1];
+        double e = c[k][0] * c[k][0] + c[k][1] * c[k][1];
         s2 += e;
         s4 += e * e;
     }
-    if (!(s2 > 0.0))
-        return NAN;
+    if (!(s2 > 0.0)) {
+        *K = NAN;
+        return DS_OK;
+    }
     s2 /= (double)m;
     s4 /= (double)m;
-    return s4 / (s2 * s2) - 2.0;
+    *K = s4 / (s2 * s2) - 2.0;
+    return DS_OK;
 }
 
 /* Bins [a, b) of band i of `bands`: f in [i W, (i+1) W), W = fs/(2 bands);
@@ -53,40 +122,9 @@ static void band_bins(size_t nb, size_t n, int bands, int i, size_t *a, size_t *
         *b = nb;
 }
 
-/* The mean-removed half spectrum of x (n/2+1 bins). */
-static fftw_complex *centred_spectrum(const double *x, size_t n, ds_error *err)
+size_t ds_kurtogram_work_length(size_t n)
 {
-    double *y = malloc(n * sizeof *y);
-    if (!y) {
-        ds_error_set(err, DS_ERR_NOMEM, "kurtogram of %zu samples: out of memory", n);
-        return NULL;
-    }
-    double mean = 0.0;
-    for (size_t k = 0; k < n; k++)
-        mean += x[k];
-    mean /= (double)n;
-    for (size_t k = 0; k < n; k++)
-        y[k] = x[k] - mean;
-    fftw_complex *X = ds_fft_real_forward(y, n, err);
-    free(y);
-    return X;
-}
-
-/* Kurtosis of bins [a, b) with a freshly planned buffer. */
-static int kurtosis_of_bins(const fftw_complex *X, size_t a, size_t b, double *K,
-                            ds_error *err)
-{
-    size_t m = ds_fft_good_size(2 * (b - a) + 2);
-    fftw_complex *buf = fftw_alloc_complex(m);
-    fftw_plan p = buf ? ds_fft_plan_c2c(m, buf, buf, FFTW_BACKWARD) : NULL;
-    if (!p) {
-        fftw_free(buf);
-        return ds_error_set(err, DS_ERR_NOMEM, "kurtogram: out of memory");
-    }
-    *K = band_kurtosis(X, a, b, buf, m, p);
-    ds_fft_destroy(p);
-    fftw_free(buf);
-    return DS_OK;
+    return band_length(n / 2 + 1); /* row 0: the whole half spectrum */
 }
 
 static int check_input(size_t n, double fs, ds_error *err)
@@ -108,8 +146,8 @@ void ds_kurtogram_free(ds_kurtogram *kg)
 }
 
 /* Compute every band of row r into the kurtogram; update the best band. */
-static int kurtogram_row(ds_kurtogram *kg, const fftw_complex *X, size_t n, int r,
-                         double min_bw, ds_error *err)
+static int kurtogram_row(ds_kurtogram *kg, band_buffer *bb,
+                         const fftw_complex *X, size_t n, int r, double min_bw, ds_error *err)
 {
     size_t nb = n / 2 + 1;
     int bands = kg->bands[r];
@@ -119,21 +157,24 @@ static int kurtogram_row(ds_kurtogram *kg, const fftw_complex *X, size_t n, int 
         row[i] = NAN;
     if (width < min_bw && r > 0)
         return DS_OK;
-    size_t m = ds_fft_good_size(2 * ((size_t)ceil((double)n / (2.0 * bands)) + 1) + 2);
-    fftw_complex *buf = fftw_alloc_complex(m);
-    fftw_plan p = buf ? ds_fft_plan_c2c(m, buf, buf, FFTW_BACKWARD) : NULL;
-    if (!p) {
-        fftw_free(buf);
-        return ds_error_set(err, DS_ERR_NOMEM, "kurtogram row of %d bands: out of memory", bands);
-    }
+    size_t widest = 0;
     for (int i = 0; i < bands; i++) {
+        size_t a, b;
+        band_bins(nb, n, bands, i, &a, &b);
+        if (b > a && b - a > widest)
+            widest = b - a;
+    }
+    buffer_use(bb, widest);
+    int st = DS_OK;
+    for (int i = 0; i < bands && st == DS_OK; i++) {
         size_t a, b;
         band_bins(nb, n, bands, i, &a, &b);
         if (b <= a)
             continue;
-        row[i] = band_kurtosis(X, a, b, buf, m, p);
+        st = band_kurtosis(bb, X, a, b, &row[i], err);
         /* Strictly larger: on a tie the wider (earlier) band wins. */
-        if (isfinite(row[i]) && (kg->best_row < 0 || row[i] > kg->best_kurtosis)) {
+        if (st == DS_OK && isfinite(row[i]) &&
+            (kg->best_row < 0 || row[i] > kg->best_kurtosis)) {
             kg->best_row = r;
             kg->best_index = i;
             kg->best_level = kg->level[r];
@@ -142,9 +183,7 @@ static int kurtogram_row(ds_kurtogram *kg, const fftw_complex *X, size_t n, int 
             kg->best_hi_hz = (i + 1) * width;
         }
     }
-    ds_fft_destroy(p);
-    fftw_free(buf);
-    return DS_OK;
+    return st;
 }
 
 /* Rows 1, 2, 3, 4, 6, ... 2^K bands with their level labels; returns the
@@ -169,8 +208,8 @@ static size_t layout(ds_kurtogram *kg, int levels)
     return total;
 }
 
-int ds_kurtogram_compute(ds_kurtogram *kg, const double *x, size_t n, double fs,
-                         const ds_kurtogram_options *opt, ds_error *err)
+int ds_kurtogram_from_dft(ds_kurtogram *kg, ds_fft_work *w, const fftw_complex *X, size_t n,
+                          double fs, const ds_kurtogram_options *opt, ds_error *err)
 {
     memset(kg, 0, sizeof *kg);
     int levels = opt && opt->levels > 0 ? opt->levels : 6;
@@ -184,19 +223,16 @@ int ds_kurtogram_compute(ds_kurtogram *kg, const double *x, size_t n, double fs,
     /* Levels whose bands would hold fewer than 4 bins carry no information. */
     while (levels > 1 && (double)n / (double)(2u << levels) < 4.0)
         levels--;
-    fftw_complex *X = centred_spectrum(x, n, err);
-    if (!X)
-        return err ? err->status : DS_ERR_NOMEM;
     kg->kurtosis = malloc(layout(kg, levels) * sizeof *kg->kurtosis);
-    if (!kg->kurtosis) {
-        fftw_free(X);
+    if (!kg->kurtosis)
         return ds_error_set(err, DS_ERR_NOMEM, "kurtogram: out of memory");
-    }
     kg->fs = fs;
     kg->best_row = -1;
+    /* Row 0's single band, the whole half spectrum, is the widest. */
+    band_buffer bb;
+    st = buffer_init(&bb, w, n / 2 + 1, err);
     for (int r = 0; r < kg->rows && st == DS_OK; r++)
-        st = kurtogram_row(kg, X, n, r, min_bw, err);
-    fftw_free(X);
+        st = kurtogram_row(kg, &bb, X, n, r, min_bw, err);
     if (st == DS_OK && kg->best_row < 0)
         st = ds_error_set(err, DS_ERR_NUMERIC, "kurtogram: the signal has no energy in any band");
     if (st)
@@ -204,8 +240,29 @@ int ds_kurtogram_compute(ds_kurtogram *kg, const double *x, size_t n, double fs,
     return st;
 }
 
-int ds_band_kurtosis(const double *x, size_t n, double fs, double lo_hz, double hi_hz,
-                     double *kurtosis, ds_error *err)
+int ds_kurtogram_compute(ds_kurtogram *kg, const double *x, size_t n, double fs,
+                         const ds_kurtogram_options *opt, ds_error *err)
+{
+    memset(kg, 0, sizeof *kg);
+    int st = check_input(n, fs, err);
+    if (st)
+        return st;
+    ds_fft_work w;
+    ds_fft_work_init(&w);
+    fftw_complex *X = fftw_alloc_complex(n);
+    st = X ? ds_fft_work_reserve(&w, ds_kurtogram_work_length(n), err)
+           : ds_error_set(err, DS_ERR_NOMEM, "kurtogram of %zu samples: out of memory", n);
+    if (!st)
+        st = ds_fft_real_forward(&w, x, n, X, err);
+    if (!st)
+        st = ds_kurtogram_from_dft(kg, &w, X, n, fs, opt, err);
+    fftw_free(X);
+    ds_fft_work_free(&w);
+    return st;
+}
+
+int ds_band_kurtosis_from_dft(ds_fft_work *w, const fftw_complex *X, size_t n, double fs,
+                              double lo_hz, double hi_hz, double *kurtosis, ds_error *err)
 {
     int st = check_input(n, fs, err);
     if (st)
@@ -219,10 +276,25 @@ int ds_band_kurtosis(const double *x, size_t n, double fs, double lo_hz, double 
         return ds_error_set(err, DS_ERR_INPUT,
                             "band %g:%g Hz holds no frequency bin (0 <= lo < hi <= %g Hz)",
                             lo_hz, hi_hz, fs / 2.0);
-    fftw_complex *X = centred_spectrum(x, n, err);
-    if (!X)
-        return err ? err->status : DS_ERR_NOMEM;
-    st = kurtosis_of_bins(X, (size_t)a, (size_t)b, kurtosis, err);
+    band_buffer bb;
+    st = buffer_init(&bb, w, (size_t)(b - a), err);
+    return st ? st : band_kurtosis(&bb, X, (size_t)a, (size_t)b, kurtosis, err);
+}
+
+int ds_band_kurtosis(const double *x, size_t n, double fs, double lo_hz, double hi_hz,
+                     double *kurtosis, ds_error *err)
+{
+    int st = check_input(n, fs, err);
+    if (st)
+        return st;
+    ds_fft_work w;
+    ds_fft_work_init(&w);
+    fftw_complex *X = fftw_alloc_complex(n);
+    st = X ? ds_fft_real_forward(&w, x, n, X, err)
+           : ds_error_set(err, DS_ERR_NOMEM, "kurtogram of %zu samples: out of memory", n);
+    if (!st)
+        st = ds_band_kurtosis_from_dft(&w, X, n, fs, lo_hz, hi_hz, kurtosis, err);
     fftw_free(X);
+    ds_fft_work_free(&w);
     return st;
 }

@@ -9,6 +9,12 @@
 
 #include "zones.h"
 
+/* Step-size controller constants (see sim_step). */
+#define SIM_PI_BETA 0.04
+#define SIM_SAFETY 0.9
+#define SIM_FAC_MIN 0.2
+#define SIM_FAC_MAX 5.0
+
 typedef struct rhs_ctx {
     const ds_model *m;
     unsigned long evals;
@@ -63,6 +69,9 @@ typedef struct sim_work {
     double y1[2 * DS_MAX_DOFS], f1[2 * DS_MAX_DOFS];     /* at t + h (trial) */
     double yerr[2 * DS_MAX_DOFS];
     double t, h;                                         /* s */
+    double order, alpha;     /* stepper order p; PI exponent 1/p - 0.75 beta */
+    double log_err_prev;     /* log of the error norm of the last accepted step (>= 1e-4) */
+    bool after_reject;       /* the last trial was rejected: no growth */
     unsigned long steps, rejected;
 } sim_work;
 
@@ -91,6 +100,9 @@ static int sim_work_alloc(sim_work *w, const ds_sim_request *rq, const gsl_odeiv
         return ds_error_set(err, DS_ERR_NOMEM, "out of memory for the integrator");
     }
     gsl_odeiv2_control_init(w->control, rq->atol, rq->rtol, 1.0, 0.0);
+    w->order = (double)gsl_odeiv2_step_order(w->step);
+    w->alpha = 1.0 / w->order - 0.75 * SIM_PI_BETA;
+    w->log_err_prev = log(1e-4);
     return DS_OK;
 }
 
@@ -102,6 +114,31 @@ static int sim_fail(int st, double t, double h, ds_error *err)
                             "(check stiffness, mass and tolerances)", t);
     return ds_error_set(err, DS_ERR_NUMERIC, "integrator failure at t = %.9g s: %s (step size %.3g s)",
                         t, gsl_strerror(st), h);
+}
+
+/* Step-size control: GSL's scaled error level D_i of each component
+ * (atol scale_i + rtol |y_i|, gsl_odeiv2_control_errlevel) and a PI
+ * controller on err = max_i |yerr_i| / D_i (Gustafsson 1991; Hairer,
+ * Nørsett & Wanner, Solving ODEs I, §II.4):
+ *   accepted (err <= 1): h' = h · clamp(0.9 err^-(1/p - 0.75 beta) err_prev^beta, 0.2, 5),
+ *                        no growth right after a rejection;
+ *   rejected:            h' = h · max(0.2, 0.9 err^(-1/p)).
+ * p is the stepper's order (GSL's, as its own controller uses).  GSL's
+ * hadjust is the elementary controller (beta = 0); on this problem its steps
+ * oscillate between growth and rejection (18 % of trials rejected, against
+ * ~5 % with beta = 0.04, at the same accuracy; bench/steppers.sh). */
+
+static double sim_error_norm(const sim_work *w, size_t dim, double h)
+{
+    double r = 0.0;
+    for (size_t i = 0; i < dim; i++) {
+        double d0 = 0.0;
+        gsl_odeiv2_control_errlevel(w->control, w->y1[i], w->f1[i], h, i, &d0);
+        double e = fabs(w->yerr[i]) / d0;
+        if (!(e <= r)) /* NaN propagates as a rejection */
+            r = e;
+    }
+    return r;
 }
 
 /* One accepted step from w->t, ending no later than t1; rejected trials
@@ -122,28 +159,37 @@ static int sim_step(sim_work *w, gsl_odeiv2_system *sys, double t1, double cap, 
             if (st != GSL_EBADFUNC && h > 1e-14 * (1.0 + w->t)) {
                 w->h = 0.5 * h; /* a failed trial: try a smaller step */
                 w->rejected++;
+                w->after_reject = true;
                 continue;
             }
             return sim_fail(st, w->t, h, err);
         }
-        double hn = h;
-        int adj = gsl_odeiv2_control_hadjust(w->control, w->step, w->y1, w->yerr, w->f1, &hn);
-        if (adj == GSL_ODEIV_HADJ_DEC) {
+        double e = sim_error_norm(w, dim, h);
+        if (!(e <= 1.0)) {
             w->rejected++;
-            w->h = hn;
-            if (hn < 1e-14 * (1.0 + w->t))
+            w->after_reject = true;
+            w->h = h * (isfinite(e) ? fmax(SIM_FAC_MIN, SIM_SAFETY * pow(e, -1.0 / w->order))
+                                    : SIM_FAC_MIN);
+            if (w->h < 1e-14 * (1.0 + w->t))
                 return ds_error_set(err, DS_ERR_NUMERIC,
                                     "step size collapsed to %.3g s at t = %.9g s: the "
-                                    "tolerances cannot be met", hn, w->t);
+                                    "tolerances cannot be met", w->h, w->t);
             continue;
         }
         for (size_t i = 0; i < dim; i++)
             if (!isfinite(w->y1[i]))
                 return ds_error_set(err, DS_ERR_NUMERIC, "non-finite state at t = %.9g s", w->t);
+        double log_e = log(fmax(e, 1e-4)); /* err_prev is floored the same way */
+        double grow = SIM_SAFETY * exp(-w->alpha * log_e + SIM_PI_BETA * w->log_err_prev);
+        grow = fmin(SIM_FAC_MAX, fmax(SIM_FAC_MIN, grow));
+        if (w->after_reject && grow > 1.0)
+            grow = 1.0;
+        w->after_reject = false;
+        w->log_err_prev = log_e;
         /* A step cut short to land on t1 (or capped in a zone) keeps the
          * step the error control had reached for the next one. */
         if (!final && h >= w->h)
-            w->h = hn;
+            w->h = h * grow;
         w->steps++;
         *hs = h;
         return DS_OK;
@@ -246,19 +292,30 @@ int ds_simulate(const ds_sim_request *rq, ds_sim_stats *stats, ds_error *err)
     if (st == DS_OK)
         st = sim_deliver(rq, &w, 0.0, &k, count, err);
     unsigned long report = 0;
+    double free_until = -INFINITY; /* s: no ball enters a zone before this */
     while (st == DS_OK && k < count) {
         if (rq->stop && *rq->stop) {
             st = ds_error_set(err, DS_ERR_INTERRUPTED, "interrupted at t = %.9g s", w.t);
             break;
         }
-        double t_next, cap = INFINITY, t1 = t_end;
-        if (!ds_zones_query(&zones, &m->sys, w.t, &t_next, &cap) && t_next < t1)
-            t1 = t_next; /* never step over a ball's entry into a defect zone */
+        /* Zones: while no ball is inside, the next entry time stays what the
+         * last query said, so the query is repeated only inside a zone or
+         * once that entry is reached. */
+        double cap = INFINITY, t1 = t_end;
+        bool inside = false;
+        if (!(w.t < free_until)) {
+            double t_next = INFINITY;
+            inside = ds_zones_query(&zones, &m->sys, w.t, &t_next, &cap);
+            free_until = inside ? -INFINITY : t_next; /* inside: ask again next step */
+        }
+        if (!inside && free_until < t1)
+            t1 = free_until; /* never step over a ball's entry into a defect zone */
         double hs = 0.0;
         st = sim_step(&w, &sys, t1, cap, &hs, err);
         if (st == DS_OK)
             st = sim_deliver(rq, &w, hs, &k, count, err);
-        w.t += hs;
+        /* a step that ended on t1 lands on it exactly */
+        w.t = hs == t1 - w.t ? t1 : w.t + hs;
         memcpy(w.y, w.y1, sizeof w.y);
         memcpy(w.f, w.f1, sizeof w.f);
         if (rq->progress && ++report % 256 == 0)
