@@ -262,6 +262,10 @@ def simulate(p):
     if t < t_end:
         segs.append((t, t_end, np.inf))
 
+    # absolute tolerance per component: atol (m) for x, y; atol * w (m/s) for
+    # the velocities with w = --velocity-scale (rad/s; 0: atol as well)
+    w = p.get("velocity_scale", 0.0)
+    atol = p["atol"] if w <= 0 else np.array([p["atol"], p["atol"], p["atol"] * w, p["atol"] * w])
     tic = time.perf_counter()
     u = np.array([x0, y0, 0.0, 0.0])
     Y = np.empty((4, n_samples))
@@ -274,7 +278,7 @@ def simulate(p):
         # also ask for the segment's end: its state starts the next segment
         tq = te if te.size and te[-1] >= b else np.append(te, b)
         sol = solve_ivp(mdl.rhs, (a, b), u, method="DOP853", t_eval=tq,
-                        rtol=p["rtol"], atol=p["atol"], max_step=ms)
+                        rtol=p["rtol"], atol=atol, max_step=ms)
         if sol.status != 0:
             raise RuntimeError("solve_ivp failed at t = %.6g s: %s" % (sol.t[-1], sol.message))
         nfev += sol.nfev
@@ -332,6 +336,8 @@ def main(argv=None):
     ap.add_argument("--atol", type=float, default=1e-13, help="absolute tolerance, m")
     ap.add_argument("--cap-divisor", type=float, default=10.0,
                     help="in the zone, max_step = feature crossing time / this")
+    ap.add_argument("--velocity-scale", type=float, default=0.0,
+                    help="velocity atol = atol * this (rad/s); 0: the same atol for all")
     ap.add_argument("--out", help="write ax to this .npy or .csv (t,ax)")
     ap.add_argument("--check", action="store_true",
                     help="also print Hertz cross-check, equilibrium and spectral lines")
@@ -340,7 +346,8 @@ def main(argv=None):
     p = default_case()
     p.update(duration=a.duration, settle=a.settle, Hd=a.depth, Hs=a.shoulder,
              envelope=not a.no_envelope, interp=a.interp,
-             rtol=a.rtol, atol=a.atol, cap_divisor=a.cap_divisor)
+             rtol=a.rtol, atol=a.atol, cap_divisor=a.cap_divisor,
+             velocity_scale=a.velocity_scale)
     tic = time.perf_counter()
     t, Y, ax, info = simulate(p)
     wall = time.perf_counter() - tic

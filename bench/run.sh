@@ -14,7 +14,9 @@
 # which has numpy and scipy), REF_DURATION (default 1 s, about 25 s of Python),
 # REPEAT (default 3), KEEP=1 keeps the work directory, REF_ONLY=1 runs only
 # the reference, C_ARGS adds arguments to `dentsim run` (default --no-plots:
-# plots are not part of the simulation being timed).
+# plots are not part of the simulation being timed), REF_ARGS adds arguments
+# to bench/reference.py (e.g. "--cap-divisor 1 --velocity-scale 9176": the
+# reference with dentsim's own zone cap and velocity tolerances).
 set -eu
 
 here=$(cd "$(dirname "$0")" && pwd)
@@ -90,8 +92,9 @@ fi
 
 echo "bench: SciPy reference, $REF_DURATION s (takes about $("$PYTHON" -c \
     "print(round(25 * float('$REF_DURATION') + 2))") s)" >&2
+# shellcheck disable=SC2086  # REF_ARGS is a list of words
 OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 ${pin:-env} "$PYTHON" "$here/reference.py" \
-    --duration "$REF_DURATION" --out "$work/ref_ax.npy" >"$work/ref.json"
+    --duration "$REF_DURATION" --out "$work/ref_ax.npy" ${REF_ARGS:-} >"$work/ref.json"
 
 set +e
 "$PYTHON" "$here/compare.py" "$work"

@@ -475,11 +475,13 @@ int ds_envelope_tabulate(ds_envelope *t, const ds_defect_type *type, const ds_de
     st = fill(t, type, p, R, z, err);
     if (st)
         goto done;
-    t->interp = gsl_interp_alloc(gsl_interp_linear, t->n);
-    if (!t->interp || gsl_interp_init(t->interp, t->s, t->e, t->n) != GSL_SUCCESS) {
-        st = ds_error_set(err, DS_ERR_NOMEM, "defect envelope: cannot build the interpolant");
+    t->slope = malloc((t->n - 1) * sizeof *t->slope);
+    if (!t->slope) {
+        st = ds_error_set(err, DS_ERR_NOMEM, "defect envelope: out of memory for %zu nodes", t->n);
         goto done;
     }
+    for (size_t i = 0; i + 1 < t->n; i++)
+        t->slope[i] = (t->e[i + 1] - t->e[i]) / (t->s[i + 1] - t->s[i]);
     double kappa = type->curvature ? type->curvature(p) : 0.0;
     if (1.0 / R > kappa)
         kappa = 1.0 / R;
@@ -495,8 +497,7 @@ void ds_envelope_free(ds_envelope *t)
 {
     if (!t)
         return;
-    if (t->interp)
-        gsl_interp_free(t->interp);
+    free(t->slope);
     free(t->s);
     free(t->e);
     *t = (ds_envelope){0};

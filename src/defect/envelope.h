@@ -8,7 +8,6 @@
 #define DS_DEFECT_ENVELOPE_H
 
 #include <stddef.h>
-#include <gsl/gsl_interp.h>
 
 #include "dentsim/defect.h"
 
@@ -21,7 +20,7 @@ typedef struct ds_envelope {
     double error;      /* interpolation error bound, m */
     double *s;         /* nodes, m (owned) */
     double *e;         /* envelope at the nodes, m (owned) */
-    gsl_interp *interp;/* linear interpolant over (s, e) (owned) */
+    double *slope;     /* (e[i+1] - e[i]) / (s[i+1] - s[i]), n - 1 cells, 1 (owned) */
 } ds_envelope;
 
 /* Half-width of the zone where the envelope of `type` with parameters p,
@@ -36,19 +35,25 @@ int ds_envelope_tabulate(ds_envelope *t, const ds_defect_type *type, const ds_de
 
 void ds_envelope_free(ds_envelope *t); /* releases the arrays; NULL-safe */
 
-/* Envelope at s, |s| <= t->zone (the caller has checked). */
+/* Envelope at s, |s| <= t->zone (the caller has checked): linear
+ * interpolation e_i + slope_i (s - s_i) in the cell of s.  Written out
+ * rather than through gsl_interp_eval because it sits on the critical path
+ * of every right-hand side evaluation with a ball in a zone: the uniform
+ * grid gives the cell directly (one correction step covers the rounding of
+ * (s + zone)/h) and the slope of each cell is computed once at tabulation,
+ * so there is no call, search or division.  Same values as GSL's linear
+ * interpolant to an ulp. */
 static inline double ds_envelope_eval(const ds_envelope *t, double s)
 {
-    /* The uniform grid gives the cell directly; a pre-seeded stack
-     * accelerator makes gsl_interp_eval skip its binary search (an
-     * off-by-one from rounding just falls back to it), and keeps the shared
-     * interpolant untouched. */
     double x = (s + t->zone) * t->inv_h;
-    size_t i = (size_t)x;
+    size_t i = x > 0.0 ? (size_t)x : 0;
     if (i > t->n - 2)
         i = t->n - 2;
-    gsl_interp_accel acc = {.cache = i, .miss_count = 0, .hit_count = 0};
-    return gsl_interp_eval(t->interp, t->s, t->e, s, &acc);
+    if (s < t->s[i] && i > 0)
+        i--;
+    else if (s > t->s[i + 1] && i < t->n - 2)
+        i++;
+    return t->e[i] + t->slope[i] * (s - t->s[i]);
 }
 
 #endif

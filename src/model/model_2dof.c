@@ -15,10 +15,14 @@ static const char *const units_2dof[] = {"m", "m", "m/s^2", "m/s^2"};
 static void accel_2dof(const ds_model *m, double t, const double *q, const double *v, double *a,
                        double *q_ball)
 {
+    /* 1/m and the damping forces do not depend on the contact forces, so
+     * they are computed off the critical path; only a multiply follows. */
+    double inv_m = 1.0 / m->p.mass;
+    double gx = m->sys.radial_load - m->p.damping * v[0], gy = -m->p.damping * v[1];
     double fx, fy;
     ds_system_forces(&m->sys, t, q[0], q[1], &fx, &fy, q_ball);
-    a[0] = (m->sys.radial_load - m->p.damping * v[0] - fx) / m->p.mass;
-    a[1] = (-m->p.damping * v[1] - fy) / m->p.mass;
+    a[0] = (gx - fx) * inv_m;
+    a[1] = (gy - fy) * inv_m;
 }
 
 static void relative_2dof(const double *q, double *x, double *y)

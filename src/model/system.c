@@ -149,16 +149,29 @@ void ds_system_forces(const ds_system *s, double t, double x, double y, double *
     for (int k = 0; k < s->n_defects; k++)
         system_add_defect(s, k, ds_trig_wrap(cage - ds_defect_angle(s->defects[k], t)),
                           s->slip.offset ? slip : NULL, delta);
-    double fa = 0.0, fb = 0.0;
+    /* Two partial sums each (even and odd balls): the additions are on the
+     * critical path of the integration, and two chains halve their latency. */
+    double qv[DS_MAX_BALLS];
     for (int j = 0; j < z; j++) {
-        double dj = delta[j], qj = 0.0;
-        if (dj > 0.0)
-            qj = s->stiffness * dj * sqrt(dj);
-        if (q)
-            q[j] = qj;
-        fa += qj * ca[j];
-        fb += qj * sa[j];
+        double dj = delta[j];
+        qv[j] = dj > 0.0 ? s->stiffness * dj * sqrt(dj) : 0.0;
     }
+    double fa0 = 0.0, fb0 = 0.0, fa1 = 0.0, fb1 = 0.0;
+    int j = 0;
+    for (; j + 1 < z; j += 2) {
+        fa0 += qv[j] * ca[j];
+        fb0 += qv[j] * sa[j];
+        fa1 += qv[j + 1] * ca[j + 1];
+        fb1 += qv[j + 1] * sa[j + 1];
+    }
+    if (j < z) {
+        fa0 += qv[j] * ca[j];
+        fb0 += qv[j] * sa[j];
+    }
+    if (q)
+        for (int i = 0; i < z; i++)
+            q[i] = qv[i];
+    double fa = fa0 + fa1, fb = fb0 + fb1;
     *fx = cc * fa - sc * fb;
     *fy = sc * fa + cc * fb;
 }

@@ -27,12 +27,13 @@ static int sim_rhs(double t, const double y[], double dydt[], void *params)
     rhs_ctx *c = params;
     const int n = c->m->type->dofs;
     c->evals++;
-    memcpy(dydt, y + n, sizeof(double) * (size_t)n);
+    for (int i = 0; i < n; i++) /* n <= 5: a loop, not a memcpy call */
+        dydt[i] = y[n + i];
     c->m->type->accel(c->m, t, y, y + n, dydt + n, NULL);
+    double sum = 0.0; /* NaN or inf in any component makes it non-finite */
     for (int i = n; i < 2 * n; i++)
-        if (!isfinite(dydt[i]))
-            return GSL_EBADFUNC;
-    return GSL_SUCCESS;
+        sum += 0.0 * dydt[i];
+    return isfinite(sum) ? GSL_SUCCESS : GSL_EBADFUNC;
 }
 
 static const gsl_odeiv2_step_type *sim_stepper(const char *name)
@@ -153,7 +154,8 @@ static int sim_step(sim_work *w, gsl_odeiv2_system *sys, double t1, double cap, 
         bool final = w->t + h >= t1;
         if (final)
             h = t1 - w->t;
-        memcpy(w->y1, w->y, dim * sizeof(double));
+        for (size_t i = 0; i < dim; i++)
+            w->y1[i] = w->y[i];
         int st = gsl_odeiv2_step_apply(w->step, w->t, h, w->y1, w->yerr, w->f, w->f1, sys);
         if (st != GSL_SUCCESS) {
             if (st != GSL_EBADFUNC && h > 1e-14 * (1.0 + w->t)) {
@@ -316,8 +318,10 @@ int ds_simulate(const ds_sim_request *rq, ds_sim_stats *stats, ds_error *err)
             st = sim_deliver(rq, &w, hs, &k, count, err);
         /* a step that ended on t1 lands on it exactly */
         w.t = hs == t1 - w.t ? t1 : w.t + hs;
-        memcpy(w.y, w.y1, sizeof w.y);
-        memcpy(w.f, w.f1, sizeof w.f);
+        for (int i = 0; i < 2 * n; i++) {
+            w.y[i] = w.y1[i];
+            w.f[i] = w.f1[i];
+        }
         if (rq->progress && ++report % 256 == 0)
             rq->progress(rq->progress_ctx, total > 0 ? w.t / total : 1.0);
     }
