@@ -187,6 +187,32 @@ def main(argv):
                 wave = "note: sample counts differ (C %d, reference %d)" % (c_ax.size, ref_ax.size)
     print("\n".join(lines))
 
+    matched = None
+    m_path = os.path.join(work, "ref_matched.json")
+    if os.path.exists(m_path):
+        matched = json.load(open(m_path))
+        m_int = matched["integrated_seconds"]
+        m_setup = matched["wall_setup_seconds"]
+        m_wall_1s = m_setup + (matched["wall_seconds"] - m_setup) * full / m_int
+        m_rms = rel(cs["rms"], matched["stats"]["ax"]["rms"]) if abs(
+            matched["simulated_seconds"] - dur) < 1e-12 else float("nan")
+        print()
+        print("### against the reference with dentsim's own step choices\n")
+        print("(zone cap = feature crossing time l_s/v, velocity atol = atol · 9176 rad/s)\n")
+        print("| quantity | dentsim (C) | SciPy reference, matched | C / reference |")
+        print("|---|---|---|---|")
+        print("| wall time, 1 s default case, whole run | %.4g s | %.4g s%s | %.4g× faster |"
+              % (s["wall_seconds"], m_wall_1s, scaled, m_wall_1s / s["wall_seconds"]))
+        if sim_only:
+            print("| wall time, 1 s default case, simulation only | %.4g s | %.4g s%s | %.4g× faster |"
+                  % (sim_only["wall_seconds"], m_wall_1s, scaled,
+                     m_wall_1s / sim_only["wall_seconds"]))
+        print("| RHS evaluations per simulated second | %.4g | %.4g | %.3g |"
+              % (c_rps, matched["rhs_evaluations"] / m_int,
+                 c_rps / (matched["rhs_evaluations"] / m_int)))
+        print("| RMS of ax | %.6g m/s² | %.6g m/s² | %+.3g %% |"
+              % (cs["rms"], matched["stats"]["ax"]["rms"], 100 * m_rms))
+
     wall_1s = main_run["summary"]["wall_seconds"] * 1.0 / duration_of(main_run["summary"])
     ratio = ref_wall_1s / wall_1s
     print()
@@ -200,6 +226,10 @@ def main(argv):
         so_ratio = ref_wall_1s / sim_only["wall_seconds"]
         print("target, simulation only (the reference's work): >= %.0fx: %.0fx -> %s"
               % (TARGET_RATIO, so_ratio, "met" if so_ratio >= TARGET_RATIO else "NOT met"))
+    if matched:
+        print("against the matched reference: whole run %.0fx, simulation only %s"
+              % (m_wall_1s / wall_1s,
+                 "%.0fx" % (m_wall_1s / sim_only["wall_seconds"]) if sim_only else "(not run)"))
     print("acceptance: RMS(ax) within %.0f %%: %.3g %% -> %s"
           % (100 * RMS_LIMIT, 100 * worst, "pass" if worst <= RMS_LIMIT else "FAIL"))
     return 0 if worst <= RMS_LIMIT else 1

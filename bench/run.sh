@@ -10,6 +10,8 @@
 #
 # Also runs bench/sim_only (SIM_ONLY, default beside DENTSIM): the simulation
 # alone, the same work as the reference, timed in-process.
+# REF_MATCHED (default 1) also runs the reference with dentsim's own zone cap
+# and velocity tolerances, reported beside the reference as written.
 # Environment: DENTSIM (default build/dentsim), PYTHON (default /usr/bin/python3,
 # which has numpy and scipy), REF_DURATION (default 1 s, about 25 s of Python),
 # REPEAT (default 3), KEEP=1 keeps the work directory, REF_ONLY=1 runs only
@@ -95,6 +97,18 @@ echo "bench: SciPy reference, $REF_DURATION s (takes about $("$PYTHON" -c \
 # shellcheck disable=SC2086  # REF_ARGS is a list of words
 OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 ${pin:-env} "$PYTHON" "$here/reference.py" \
     --duration "$REF_DURATION" --out "$work/ref_ax.npy" ${REF_ARGS:-} >"$work/ref.json"
+
+# The reference once more with dentsim's own step choices: the zone cap at
+# the feature crossing time l_s/v (dentsim: 1/2 of w_min = 2 l_s) instead of
+# a tenth of it, and the velocity tolerance atol * omega with omega =
+# sqrt(k_xx/m) = 9176 rad/s of the default case (dentsim's scaling) instead
+# of atol itself in m/s.  REF_MATCHED=0 skips it.
+if [ "${REF_MATCHED:-1}" = 1 ]; then
+    echo "bench: SciPy reference with dentsim's step choices, $REF_DURATION s" >&2
+    # shellcheck disable=SC2086
+    OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 ${pin:-env} "$PYTHON" "$here/reference.py" \
+        --duration "$REF_DURATION" --cap-divisor 1 --velocity-scale 9176 >"$work/ref_matched.json"
+fi
 
 set +e
 "$PYTHON" "$here/compare.py" "$work"
