@@ -34,8 +34,9 @@
  * below) when the shape lists its kinks, by Brent's method (GSL) over the
  * best node's two cells otherwise.
  *
- * Interpolation (GSL linear, index computed directly; the table is immutable
- * and shared by threads) errs by at most
+ * Interpolation (linear, the cell from the uniform grid and a per-cell slope
+ * stored at tabulation, src/defect/envelope.h; the table is immutable and
+ * shared by threads) errs by at most
  *   h^2 kappa / 8,   kappa = max(max|z''|, 1/R_x),
  * where e is smooth (e = z, or the ball on one contact point); for the dent
  * max|z''| = max(H_d (pi/2a)^2, H_s / l_s^2).  Where the ball bridges two
