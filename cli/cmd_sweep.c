@@ -1,4 +1,5 @@
 /* cmd_sweep.c — `dentsim sweep`: a resumable grid of cases on N threads. */
+#include <malloc.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -121,6 +122,21 @@ static int sweep_parse(int argc, char **argv, cli_opts *o, ds_sweep_grid *g,
     return 0;
 }
 
+/* The process's malloc policy for a sweep (a program's choice, not the
+ * library's): every case allocates and frees the same few-hundred-kB
+ * buffers (envelope table, FFTs).  glibc serves those by mmap and returns
+ * them by munmap, so each case pays fresh page faults and, with two
+ * threads, TLB shootdowns between the cores.  Keeping them in the heap
+ * reuses the pages case after case: a 64-case 2-thread sweep ran in 0.26 s
+ * instead of 0.28-0.30 s (bench/sweep_bench.sh). */
+static void sweep_malloc_policy(void)
+{
+#ifdef M_MMAP_THRESHOLD
+    mallopt(M_MMAP_THRESHOLD, 64 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+#endif
+}
+
 static int sweep_main(int argc, char **argv)
 {
     cli_opts o = {0};
@@ -153,6 +169,7 @@ static int sweep_main(int argc, char **argv)
     sigemptyset(&sa.sa_mask);
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
+    sweep_malloc_policy();
     ds_sweep_report rep;
     ds_error err;
     ds_error_clear(&err);

@@ -22,8 +22,12 @@
  *                     atomically last: a case is done iff row.csv exists
  *   results.csv       header, then the rows of the done cases in case order
  *                     (rebuilt from the rows under a temporary name and
- *                     renamed, fsync'd, after every finished case: never torn,
- *                     never a duplicated row)
+ *                     renamed: never torn, never a duplicated row; at most
+ *                     every 0.25 s while cases finish, or ten times the
+ *                     rebuild's own cost if that is longer, and always when
+ *                     the call ends, interrupted or not.  After a SIGKILL it
+ *                     may lack the last cases' rows; the next call adds them
+ *                     from row.csv without computing them again)
  *   trend_<metric>_vs_<key>.png/.svg   when all cases are done and plots on
  * Columns of results.csv: case, one per axis (SI value or word, named by the
  * key), then the metrics of ds_sweep_metrics in order: rms, peak, p2p,

@@ -1,14 +1,23 @@
 /* pool.c — the sweep's thread pool: workers take the next case not done from
  * a queue under one mutex, run it on their own ds_config copy, and record its
- * row; results.csv is rebuilt in case order after each finished case
- * (dentsim/sweep.h). */
+ * row; results.csv is rebuilt in case order from the finished rows, at most
+ * every SWEEP_RESULTS_INTERVAL s (or ten times its own cost, so rebuilding
+ * stays under ~10 % of a long sweep) and once at the end (dentsim/sweep.h). */
 #include "sweep_internal.h"
 
 #include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <math.h>
 #include <time.h>
+
+/* Least interval between two rebuilds of results.csv, s.  Each case's
+ * row.csv is the durable record (a resume reads those), so results.csv may
+ * lag the finished cases by this much; rebuilding after every case made a
+ * sweep quadratic in its number of cases and, with cases of ~10 ms, took
+ * a third of the time of a 2-thread sweep under the one mutex. */
+#define SWEEP_RESULTS_INTERVAL 0.25
 
 typedef struct pool {
     const ds_sweep_grid *g;
@@ -22,6 +31,8 @@ typedef struct pool {
     int status;                  /* first failure, DS_OK while none */
     ds_error err;                /* its message */
     double t0;                   /* s, monotonic */
+    double last_write;           /* s, monotonic: last rebuild of results.csv */
+    double write_cost;           /* s, how long that rebuild took */
 } pool;
 
 static double pool_clock(void)
@@ -61,11 +72,16 @@ static void pool_finish(pool *p, long c, char *row, const ds_sweep_metrics *m, i
         p->metrics[c] = *m;
         p->done++;
         p->computed++;
-        ds_error werr;
-        int ws = ds_sweep_state_write_results(p->g, p->o->outdir, p->rows, &werr);
-        if (ws && p->status == DS_OK) {
-            p->status = ws;
-            p->err = werr;
+        double now = pool_clock();
+        if (now - p->last_write >= fmax(SWEEP_RESULTS_INTERVAL, 10.0 * p->write_cost)) {
+            ds_error werr;
+            int ws = ds_sweep_state_write_results(p->g, p->o->outdir, p->rows, &werr);
+            if (ws && p->status == DS_OK) {
+                p->status = ws;
+                p->err = werr;
+            }
+            p->last_write = pool_clock();
+            p->write_cost = p->last_write - now;
         }
         if (p->o->progress)
             p->o->progress(p->o->progress_ctx, p->done, p->g->n_cases, p->computed,
@@ -154,7 +170,7 @@ int ds_sweep_run(const ds_sweep_grid *g, const ds_config *base, const ds_sweep_o
 {
     memset(rep, 0, sizeof *rep);
     rep->total = g->n_cases;
-    pool p = {.g = g, .base = base, .o = o, .t0 = pool_clock()};
+    pool p = {.g = g, .base = base, .o = o, .t0 = pool_clock(), .last_write = pool_clock()};
     int st = pool_check_cases(g, base, err);
     if (st == DS_OK)
         st = ds_sweep_state_open(g, base, o->outdir, err);
