@@ -115,6 +115,11 @@ double ds_defect_eval(const ds_defect *d, double s);
 double ds_defect_profile(const ds_defect *d, double s);
 /* Half-width of the zone where e(s) may differ from 0, m. */
 double ds_defect_zone(const ds_defect *d);
+/* Half-width of the part of the zone that holds the envelope's features,
+ * where the integrator caps its step (MODEL.md §8), m: the nodes with |e|
+ * above 1e-3 max|e|, widened by the narrowest feature width; the whole zone
+ * without a table.  Beyond it e is a smooth tail the error control follows. */
+double ds_defect_cap_zone(const ds_defect *d);
 /* Narrowest feature width, m. */
 double ds_defect_narrowest(const ds_defect *d);
 /* Grid spacing h of the envelope table, m, and its interpolation error bound
@@ -122,6 +127,10 @@ double ds_defect_narrowest(const ds_defect *d);
  * off: e = z evaluated exactly; shape none). */
 double ds_defect_grid_step(const ds_defect *d);
 double ds_defect_grid_error(const ds_defect *d);
+/* Slope jumps of the tabulated envelope, m, increasing (*s points into the
+ * defect; valid while it lives): where the ball's contact jumps between
+ * support points.  0 without a table or when there are more than 32. */
+size_t ds_defect_kinks(const ds_defect *d, const double **s);
 /* The dented race, its radius R (m) and the rolling radius R_x (m). */
 ds_race ds_defect_race(const ds_defect *d);
 double ds_defect_race_radius(const ds_defect *d);

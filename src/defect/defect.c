@@ -21,6 +21,7 @@ struct ds_defect {
     double shaft_speed;    /* omega_s, rad/s */
     double relative_rate;  /* d(phi - theta_d)/dt of a ball, rad/s */
     double zone;           /* m; 0 for shape none */
+    double cap_zone;       /* m, <= zone: where the integrator caps its step */
     double narrowest;      /* m */
     bool table;            /* envelope tabulated (else e = z, direct) */
     ds_envelope env;
@@ -60,6 +61,23 @@ static int check_size(const ds_defect *d, int balls, ds_error *err)
     return DS_OK;
 }
 
+/* Half-width of the region holding the envelope's features: every node
+ * with |e| above 1e-3 of its largest |e|, widened by one narrowest feature
+ * width w.  Beyond it e is the shoulders' exponential tail (or 0), smooth
+ * and below 0.1 % of the defect's depth or height, which the error control
+ * follows without a cap (on the default dent: 0.42 mm of the 0.68 mm zone). */
+static double defect_cap_zone(const ds_envelope *t, double w)
+{
+    double emax = 0.0;
+    for (size_t i = 0; i < t->n; i++)
+        emax = fmax(emax, fabs(t->e[i]));
+    double reach = 0.0;
+    for (size_t i = 0; i < t->n; i++)
+        if (fabs(t->e[i]) > 1e-3 * emax)
+            reach = fmax(reach, fabs(t->s[i]));
+    return fmin(t->zone, reach + w);
+}
+
 static int setup(ds_defect *d, const ds_dent_params *p, const ds_geometry *g, ds_error *err)
 {
     d->type = ds_defect_type_find(p->shape);
@@ -83,7 +101,7 @@ static int setup(ds_defect *d, const ds_dent_params *p, const ds_geometry *g, ds
     if (ds_defect_is_none(d))
         return DS_OK;
     if (!p->ball_envelope) {
-        d->zone = d->type->extent(p);
+        d->zone = d->cap_zone = d->type->extent(p);
         return check_size(d, g->balls, err);
     }
     /* The table is cheap (a few ms) and bounded in size (DS_DEFECT_GRID_MAX
@@ -92,6 +110,7 @@ static int setup(ds_defect *d, const ds_dent_params *p, const ds_geometry *g, ds
         return st;
     d->table = true;
     d->zone = d->env.zone;
+    d->cap_zone = defect_cap_zone(&d->env, d->narrowest);
     return check_size(d, g->balls, err);
 }
 
@@ -130,9 +149,15 @@ double ds_defect_eval(const ds_defect *d, double s)
 
 double ds_defect_profile(const ds_defect *d, double s) { return d->type->profile(&d->p, s); }
 double ds_defect_zone(const ds_defect *d) { return d->zone; }
+double ds_defect_cap_zone(const ds_defect *d) { return d->cap_zone; }
 double ds_defect_narrowest(const ds_defect *d) { return d->narrowest; }
 double ds_defect_grid_step(const ds_defect *d) { return d->table ? d->env.h : 0.0; }
 double ds_defect_grid_error(const ds_defect *d) { return d->table ? d->env.error : 0.0; }
+size_t ds_defect_kinks(const ds_defect *d, const double **s)
+{
+    *s = d->env.kinks;
+    return d->table ? d->env.n_kinks : 0;
+}
 ds_race ds_defect_race(const ds_defect *d) { return d->race; }
 double ds_defect_race_radius(const ds_defect *d) { return d->race_radius; }
 double ds_defect_rolling_radius(const ds_defect *d) { return d->rolling_radius; }

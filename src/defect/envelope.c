@@ -24,6 +24,7 @@
 #include <gsl/gsl_machine.h>
 #include <gsl/gsl_min.h>
 #include <math.h>
+#include <stdbool.h>
 #include <stdlib.h>
 
 /* Drop of the ball surface at horizontal offset u, |u| <= R; stable for small u. */
@@ -360,6 +361,42 @@ static double kink_estimate(const double *e, size_t n)
     return worst;
 }
 
+/* Slope jumps of the tabulated e: nodes where the second difference
+ * exceeds twice what a smooth e can give (|D_i| <= h^2 kappa), one per run
+ * of such nodes (its largest |D_i|), in increasing s.  These are the points
+ * where the ball's contact jumps from one support point to another (onto a
+ * shoulder from the flat race, from a crest onto the dent rim, bridging at
+ * the centre); the integrator ends its steps on them (src/solve/zones.c).
+ * More than DS_ENVELOPE_KINKS_MAX runs: none are kept (the list is a
+ * hint, never needed for correctness). */
+static void find_kinks(ds_envelope *t, double kappa)
+{
+    const double limit = 2.0 * t->h * t->h * kappa;
+    t->n_kinks = 0;
+    size_t best = 0;
+    double best_d = 0.0;
+    bool in_run = false;
+    for (size_t i = 1; i + 1 < t->n; i++) {
+        double d2 = fabs(t->e[i + 1] - 2.0 * t->e[i] + t->e[i - 1]);
+        if (d2 > limit) {
+            if (!in_run || d2 > best_d) {
+                best = i;
+                best_d = d2;
+            }
+            in_run = true;
+            continue;
+        }
+        if (in_run) {
+            if (t->n_kinks == DS_ENVELOPE_KINKS_MAX) {
+                t->n_kinks = 0;
+                return;
+            }
+            t->kinks[t->n_kinks++] = t->s[best];
+        }
+        in_run = false;
+    }
+}
+
 static int fill(ds_envelope *t, const ds_defect_type *type, const ds_dent_params *p, double R,
                 double *z, ds_error *err)
 {
@@ -486,6 +523,7 @@ int ds_envelope_tabulate(ds_envelope *t, const ds_defect_type *type, const ds_de
     if (1.0 / R > kappa)
         kappa = 1.0 / R;
     t->error = fmax(t->h * t->h * kappa / 8.0, kink_estimate(t->e, t->n));
+    find_kinks(t, kappa);
 done:
     free(z);
     if (st)

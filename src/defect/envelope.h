@@ -11,6 +11,8 @@
 
 #include "dentsim/defect.h"
 
+#define DS_ENVELOPE_KINKS_MAX 32
+
 typedef struct ds_envelope {
     size_t n;          /* nodes, 2m + 1 */
     size_t m;          /* index of s = 0 */
@@ -21,6 +23,8 @@ typedef struct ds_envelope {
     double *s;         /* nodes, m (owned) */
     double *e;         /* envelope at the nodes, m (owned) */
     double *slope;     /* (e[i+1] - e[i]) / (s[i+1] - s[i]), n - 1 cells, 1 (owned) */
+    size_t n_kinks;    /* slope jumps of e found in the table */
+    double kinks[DS_ENVELOPE_KINKS_MAX]; /* their nodes, increasing, m */
 } ds_envelope;
 
 /* Half-width of the zone where the envelope of `type` with parameters p,

@@ -305,13 +305,15 @@ int ds_simulate(const ds_sim_request *rq, ds_sim_stats *stats, ds_error *err)
          * once that entry is reached. */
         double cap = INFINITY, t1 = t_end;
         bool inside = false;
+        double t_event = INFINITY;
         if (!(w.t < free_until)) {
-            double t_next = INFINITY;
-            inside = ds_zones_query(&zones, &m->sys, w.t, &t_next, &cap);
-            free_until = inside ? -INFINITY : t_next; /* inside: ask again next step */
+            inside = ds_zones_query(&zones, &m->sys, w.t, &t_event, &cap);
+            free_until = inside ? -INFINITY : t_event; /* inside: ask again next step */
         }
         if (!inside && free_until < t1)
             t1 = free_until; /* never step over a ball's entry into a defect zone */
+        if (inside && t_event < t1)
+            t1 = t_event; /* land on the envelope's slope jumps */
         double hs = 0.0;
         st = sim_step(&w, &sys, t1, cap, &hs, err);
         if (st == DS_OK)

@@ -9,10 +9,36 @@ void ds_zones_init(ds_zones *z, const ds_system *s, double fraction)
     for (int i = 0; i < z->n; i++) {
         const ds_defect *d = s->defects[i];
         z->rate[i] = ds_defect_relative_rate(d);
-        z->half_angle[i] = s->defect_alpha[i] + s->slip.max_offset;
+        z->half_angle[i] = ds_defect_cap_zone(d) / s->defect_radius[i] + s->slip.max_offset;
         double v = ds_defect_crossing_speed(d);
         z->hcap[i] = v > 0.0 ? fraction * ds_defect_narrowest(d) / v : INFINITY;
+        z->radius[i] = s->defect_radius[i];
+        z->n_kinks[i] = s->slip.offset ? 0 : ds_defect_kinks(d, &z->kinks[i]);
     }
+}
+
+/* Time until the ball at relative angle psi (inside zone i) reaches the
+ * next slope jump of the envelope in its direction of travel, s; INFINITY
+ * if none.  Jumps closer than a thousandth of the zone's step cap are
+ * passed over: the step just landed on them. */
+static double zones_next_kink(const ds_zones *z, int i, double psi)
+{
+    double w = z->rate[i], speed = z->radius[i] * fabs(w);
+    if (z->n_kinks[i] == 0 || !(speed > 0.0))
+        return INFINITY;
+    double s = z->radius[i] * psi, margin = 1e-3 * z->hcap[i] * speed;
+    const double *k = z->kinks[i];
+    size_t n = z->n_kinks[i];
+    if (w > 0.0) {
+        for (size_t j = 0; j < n; j++)
+            if (k[j] > s + margin)
+                return (k[j] - s) / speed;
+    } else {
+        for (size_t j = n; j-- > 0;)
+            if (k[j] < s - margin)
+                return (s - k[j]) / speed;
+    }
+    return INFINITY;
 }
 
 /* Called once per integrator step: one fmod per defect, then each ball by
@@ -37,6 +63,9 @@ bool ds_zones_query(const ds_zones *z, const ds_system *s, double t, double *t_n
                 inside = true;
                 if (z->hcap[i] < cap)
                     cap = z->hcap[i];
+                double dt = zones_next_kink(z, i, psi);
+                if (dt < next)
+                    next = dt;
                 continue;
             }
             if (w == 0.0)

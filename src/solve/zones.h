@@ -17,13 +17,18 @@ typedef struct ds_zones {
     double rate[DS_MAX_DENTS];       /* Omega_d, rad/s */
     double half_angle[DS_MAX_DENTS]; /* alpha_d, rad */
     double hcap[DS_MAX_DENTS];       /* step cap inside the zone, s */
+    double radius[DS_MAX_DENTS];     /* R_d, m */
+    const double *kinks[DS_MAX_DENTS]; /* slope jumps of e_d, increasing, m (borrowed) */
+    size_t n_kinks[DS_MAX_DENTS];    /* 0 with slip: the nominal angle is not the ball's */
 } ds_zones;
 
 void ds_zones_init(ds_zones *z, const ds_system *s, double fraction);
 
 /* True if some ball is inside some zone at t; then *hcap is the smallest cap
- * that applies.  Otherwise *t_next is the earliest entry time after t
- * (INFINITY if none). */
+ * that applies.  *t_next is the earliest time after t at which a step must
+ * end: a ball entering a zone, or a ball inside a zone reaching a slope jump
+ * of the envelope (landing on it spares the error control the rejected
+ * trials a jump inside a step costs); INFINITY if none. */
 bool ds_zones_query(const ds_zones *z, const ds_system *s, double t, double *t_next,
                     double *hcap);
 
