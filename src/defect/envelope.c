@@ -361,39 +361,29 @@ static double kink_estimate(const double *e, size_t n)
     return worst;
 }
 
-/* Slope jumps of the tabulated e: nodes where the second difference
- * exceeds twice what a smooth e can give (|D_i| <= h^2 kappa), one per run
- * of such nodes (its largest |D_i|), in increasing s.  These are the points
- * where the ball's contact jumps from one support point to another (onto a
- * shoulder from the flat race, from a crest onto the dent rim, bridging at
- * the centre); the integrator ends its steps on them (src/solve/zones.c).
- * More than DS_ENVELOPE_KINKS_MAX runs: none are kept (the list is a
- * hint, never needed for correctness). */
+/* Slope jumps of the tabulated e: the nodes where the second difference
+ * exceeds twice what a smooth e can give (|D_i| <= h^2 kappa), in
+ * increasing s.  They are where the ball's contact jumps from one support
+ * point to another (onto a shoulder from the flat race, from a crest onto
+ * the dent rim, bridging at the centre).  A jump between nodes shows on the
+ * two nodes of its cell, and the interpolated table bends at both, so both
+ * are listed: the integrator ends its steps on each (src/solve/zones.c),
+ * which keeps every bend of the forcing at a step's edge.  More than
+ * DS_ENVELOPE_KINKS_MAX nodes: none are kept (the list is a hint, never
+ * needed for correctness). */
 static void find_kinks(ds_envelope *t, double kappa)
 {
     const double limit = 2.0 * t->h * t->h * kappa;
     t->n_kinks = 0;
-    size_t best = 0;
-    double best_d = 0.0;
-    bool in_run = false;
     for (size_t i = 1; i + 1 < t->n; i++) {
         double d2 = fabs(t->e[i + 1] - 2.0 * t->e[i] + t->e[i - 1]);
-        if (d2 > limit) {
-            if (!in_run || d2 > best_d) {
-                best = i;
-                best_d = d2;
-            }
-            in_run = true;
+        if (!(d2 > limit))
             continue;
+        if (t->n_kinks == DS_ENVELOPE_KINKS_MAX) {
+            t->n_kinks = 0;
+            return;
         }
-        if (in_run) {
-            if (t->n_kinks == DS_ENVELOPE_KINKS_MAX) {
-                t->n_kinks = 0;
-                return;
-            }
-            t->kinks[t->n_kinks++] = t->s[best];
-        }
-        in_run = false;
+        t->kinks[t->n_kinks++] = t->s[i];
     }
 }
 
