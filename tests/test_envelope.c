@@ -1,6 +1,7 @@
 /* test_envelope.c — the finite-ball envelope against analytic limits and an
  * independent brute-force maximisation (MODEL.md §4). */
 #include <math.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
@@ -265,6 +266,70 @@ static void test_kinks_against_brent(const char *what, ds_dent_params p)
     ds_envelope_free(&tb);
 }
 
+/* The slope jumps the table lists for the integrator (ds_defect_kinks), and
+ * the capped zone, against the brute-force envelope: at each listed node
+ * the one-sided slopes of the brute e over 3 h differ by more than a
+ * smooth e allows (6 h kappa); at 300 nodes spread over the capped zone
+ * away from them the brute e's second difference stays within the smooth
+ * bound 2 h^2 kappa (nothing missed); beyond the capped zone less w_min,
+ * |e| <= 1e-3 max|e|. */
+static void test_slope_jumps(const char *what, ds_dent_params p)
+{
+    ds_defect *d = make(p);
+    if (!d)
+        return;
+    const double *k;
+    size_t n = ds_defect_kinks(d, &k);
+    double h = ds_defect_grid_step(d), R = ds_defect_rolling_radius(d);
+    double kappa = fmax(1.0 / R, fmax(p.depth * pow(M_PI / p.diameter, 2.0),
+                                      p.shoulder_width > 0 ? p.shoulder_height /
+                                          (p.shoulder_width * p.shoulder_width) : 0.0));
+    double weakest = INFINITY;
+    for (size_t i = 0; i < n; i++) {
+        double e0 = brute(d, k[i]);
+        double left = (e0 - brute(d, k[i] - 3 * h)) / (3 * h);
+        double right = (brute(d, k[i] + 3 * h) - e0) / (3 * h);
+        weakest = fmin(weakest, fabs(right - left) / (6 * h * kappa));
+    }
+    char name[200];
+    snprintf(name, sizeof name, "%s: %zu slope jumps listed (at least 1, at most 32)", what, n);
+    check_true(name, n >= 1 && n <= 32);
+    snprintf(name, sizeof name,
+             "%s: at every listed node the brute-force slope jumps by more than a smooth e can",
+             what);
+    check_true(name, weakest > 1.0);
+    double L = ds_defect_cap_zone(d), worst = 0.0;
+    for (int j = 0; j < 300; j++) {
+        double s0 = -L + (2.0 * L) * (j + 0.5) / 300.0;
+        s0 = h * round(s0 / h);
+        bool near = false;
+        for (size_t i = 0; i < n; i++)
+            near = near || fabs(s0 - k[i]) < 3.5 * h;
+        if (near)
+            continue;
+        double d2 = fabs(brute(d, s0 + h) - 2.0 * brute(d, s0) + brute(d, s0 - h));
+        worst = fmax(worst, d2 / (h * h * kappa));
+    }
+    snprintf(name, sizeof name,
+             "%s: away from them the brute-force second difference is smooth (<= 2 h^2 kappa)",
+             what);
+    check_true(name, worst <= 2.0);
+    double emax = 0.0, tail = 0.0, Z = ds_defect_zone(d), w = ds_defect_narrowest(d);
+    for (double s0 = -Z; s0 <= Z; s0 += h) /* the table equals the brute force to 1e-13 m */
+        emax = fmax(emax, fabs(ds_defect_eval(d, s0)));
+    for (int j = 0; j <= 20; j++) {
+        double s0 = (L - w + 2 * h) + (Z - (L - w + 2 * h)) * j / 20.0;
+        tail = fmax(tail, fmax(fabs(brute(d, s0)), fabs(brute(d, -s0))));
+    }
+    if (L < Z) { /* else the features reach the zone's edge and all of it is capped */
+        snprintf(name, sizeof name,
+                 "%s: beyond the capped zone (%.3f of %.3f mm) |e| <= 1e-3 of its largest", what,
+                 L * 1e3, Z * 1e3);
+        check_true(name, tail <= 1e-3 * emax * 1.0001);
+    }
+    ds_defect_free(d);
+}
+
 static void test_flat_without_shoulder(void)
 {
     ds_defect *d = make(dent("dent", DS_RACE_OUTER, 0.3e-3, 5e-6, 0, 0, 0, true));
@@ -377,6 +442,10 @@ int main(void)
                              dent("dent", DS_RACE_OUTER, 0.3e-3, 5e-6, 0, 0, 0, true));
     test_kinks_against_brent("rectangular spall",
                              dent("rectangular", DS_RACE_OUTER, 0.3e-3, 5e-6, 0, 0, 0, true));
+    test_slope_jumps("default dent", default_dent());
+    test_slope_jumps("inner-race dent",
+                     dent("dent", DS_RACE_INNER, 0.3e-3, 5e-6, 1e-6, 0.17e-3, 30e-6, true));
+    test_slope_jumps("no-shoulder dent", dent("dent", DS_RACE_OUTER, 0.3e-3, 5e-6, 0, 0, 0, true));
     test_flat_without_shoulder();
     test_envelope_off();
     test_rectangular();

@@ -13,7 +13,11 @@
  * The step never jumps over a defect: outside every defect zone a step ends
  * no later than the next entry of a ball into a zone; inside a zone the step
  * is capped to DS_SIM_STEP_FRACTION of the time a ball takes to cross the
- * defect's narrowest feature.  Elsewhere the error control alone decides.
+ * defect's narrowest feature, and ends on every slope jump of the envelope
+ * the ball reaches (where the error control would otherwise reject trial
+ * after trial).  The zone here is the part of the envelope's support that
+ * holds its features (ds_defect_cap_zone).  Elsewhere the error control
+ * alone decides.
  * The step size follows a PI controller on GSL's scaled error levels
  * (src/solve/integrate.c).  The fraction is 1/2: the error control, not the
  * cap, sets most steps in a zone (measured on the default case: fraction

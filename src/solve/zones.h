@@ -3,8 +3,12 @@
  * For ball j and defect d the relative angle psi = phi_j - theta_d moves at
  * the constant rate Omega_d (cage speed for the outer race, cage minus shaft
  * speed for the inner race).  The ball is in the zone while
- * |wrap(psi)| <= alpha_d = zone_d / R_d + slip margin.  Entry times follow in
- * closed form, so the integrator can end a step exactly at the next entry. */
+ * |wrap(psi)| <= alpha_d = L_cap,d / R_d + slip margin, L_cap the part of
+ * the defect's zone that holds its features (ds_defect_cap_zone).  Entry
+ * times follow in closed form, so the integrator can end a step exactly at
+ * the next entry, and so do the times at which a ball inside reaches the
+ * next slope jump of the envelope (ds_defect_kinks; without slip only, as
+ * slip moves the ball off its nominal angle). */
 #ifndef DS_ZONES_H
 #define DS_ZONES_H
 
