@@ -5,7 +5,7 @@ usage: compare.py WORKDIR
 
 WORKDIR holds what bench/run.sh left there:
   times.txt          one line per dentsim run: LABEL DIR EXTERNAL_WALL_SECONDS
-                     (LABEL free: any core, pinned: taskset -c 0, same: the run
+                     (LABEL free: any core, pinned: pinned (taskset), same: the run
                      over the reference's duration)
   DIR/summary.json   dentsim's summary (wall_seconds, integrator, stats, ...)
   DIR/signal.csv     t,x,y,ax,ay
@@ -134,13 +134,13 @@ def main(argv):
         timing_row("best of %d, any core" % sum(r["label"] == "free" for r in runs),
                    free)
     if pin:
-        timing_row("best of %d, taskset -c 0" % sum(r["label"] == "pinned" for r in runs),
+        timing_row("best of %d, pinned to one core" % sum(r["label"] == "pinned" for r in runs),
                    pin)
     s = main_run["summary"]
     lines.append("| whole process (external clock, incl. start-up and writing files), "
                  "per simulated second | %.4g s | | |" % (main_run["external"] / integrated(s)))
     lines.append("| wall time, 1 s default case (%s) | %.4g s | %.4g s%s | %.4g× faster |"
-                 % ("taskset -c 0" if pin else "any core", s["wall_seconds"], ref_wall_1s,
+                 % ("pinned" if pin else "any core", s["wall_seconds"], ref_wall_1s,
                     scaled, ref_wall_1s / s["wall_seconds"]))
     sim_only = None
     so_path = os.path.join(work, "sim_only.json")

@@ -2,7 +2,7 @@
 # bench/run.sh — dentsim (C) against the SciPy reference on the default case.
 #
 # Runs `dentsim run` on the embedded default case (1 s recorded) REPEAT times
-# on any core and REPEAT times pinned to core 0 (taskset -c 0), keeps the best
+# on any core and REPEAT times pinned to core PIN_CORE (default 0), keeps the best
 # of each; runs bench/reference.py once (pinned, over REF_DURATION s) and
 # dentsim once more over the same duration if that differs from 1 s; then
 # bench/compare.py prints the side-by-side table.  Exit status: 0 if RMS(ax)
@@ -10,7 +10,8 @@
 #
 # Also runs bench/sim_only (SIM_ONLY, default beside DENTSIM): the simulation
 # alone, the same work as the reference, timed in-process.
-# REF_MATCHED (default 1) also runs the reference with dentsim's own zone cap
+# REF_REPEAT (default 1) runs each reference that many times, keeping the
+# fastest.  REF_MATCHED (default 1) also runs the reference with dentsim's own zone cap
 # and velocity tolerances, reported beside the reference as written.
 # Environment: DENTSIM (default build/dentsim), PYTHON (default /usr/bin/python3,
 # which has numpy and scipy), REF_DURATION (default 1 s, about 25 s of Python),
@@ -39,8 +40,12 @@ else
 fi
 
 pin=""
-if command -v taskset >/dev/null 2>&1 && taskset -c 0 true 2>/dev/null; then
-    pin="taskset -c 0"
+# PIN_CORE: the core both programs are pinned to (default 0).  On this VM
+# the two cores are not always equally fast (the host shares them), so both
+# programs run on the same one.
+PIN_CORE=${PIN_CORE:-0}
+if command -v taskset >/dev/null 2>&1 && taskset -c "$PIN_CORE" true 2>/dev/null; then
+    pin="taskset -c $PIN_CORE"
 fi
 
 now() { "$PYTHON" -c 'import time; print("%.9f" % time.time())'; }
@@ -92,11 +97,32 @@ if [ "$REF_ONLY" != 1 ]; then
     fi
 fi
 
-echo "bench: SciPy reference, $REF_DURATION s (takes about $("$PYTHON" -c \
-    "print(round(25 * float('$REF_DURATION') + 2))") s)" >&2
+# ref_best OUT ARGS...: run the reference REF_REPEAT times (default 1) with
+# ARGS and keep, in OUT, the output of the fastest run: on a host that
+# shares its cores the slowest runs measure the neighbours, not the code
+# (dentsim's timings are best-of-REPEAT for the same reason).
+ref_best() {
+    out=$1
+    shift
+    i=1
+    while [ "$i" -le "${REF_REPEAT:-1}" ]; do
+        # shellcheck disable=SC2086
+        OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 ${pin:-env} "$PYTHON" "$here/reference.py" \
+            --duration "$REF_DURATION" "$@" >"$out.$i"
+        i=$((i + 1))
+    done
+    "$PYTHON" - "$out" "${REF_REPEAT:-1}" <<'PYEOF'
+import json, shutil, sys
+out, n = sys.argv[1], int(sys.argv[2])
+best = min(range(1, n + 1), key=lambda i: json.load(open("%s.%d" % (out, i)))["wall_seconds"])
+shutil.copy("%s.%d" % (out, best), out)
+PYEOF
+}
+
+echo "bench: SciPy reference, $REF_DURATION s, ${REF_REPEAT:-1} run(s) (about $("$PYTHON" -c \
+    "print(round(25 * float('$REF_DURATION') + 2))") s each)" >&2
 # shellcheck disable=SC2086  # REF_ARGS is a list of words
-OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 ${pin:-env} "$PYTHON" "$here/reference.py" \
-    --duration "$REF_DURATION" --out "$work/ref_ax.npy" ${REF_ARGS:-} >"$work/ref.json"
+ref_best "$work/ref.json" --out "$work/ref_ax.npy" ${REF_ARGS:-}
 
 # The reference once more with dentsim's own step choices: the zone cap at
 # the feature crossing time l_s/v (dentsim: 1/2 of w_min = 2 l_s) instead of
@@ -105,9 +131,7 @@ OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 ${pin:-env} "$PYTHON" "$here/reference.
 # of atol itself in m/s.  REF_MATCHED=0 skips it.
 if [ "${REF_MATCHED:-1}" = 1 ]; then
     echo "bench: SciPy reference with dentsim's step choices, $REF_DURATION s" >&2
-    # shellcheck disable=SC2086
-    OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 ${pin:-env} "$PYTHON" "$here/reference.py" \
-        --duration "$REF_DURATION" --cap-divisor 1 --velocity-scale 9176 >"$work/ref_matched.json"
+    ref_best "$work/ref_matched.json" --cap-divisor 1 --velocity-scale 9176
 fi
 
 set +e
