@@ -21,8 +21,8 @@
  * The step size follows a PI controller on GSL's scaled error levels
  * (src/solve/integrate.c).  The fraction is 1/2: the error control, not the
  * cap, sets most steps in a zone (measured on the default case: fraction
- * 1/4 -> 212k evaluations, 1/2 -> 190k, 1 -> 183k, with RMS, peak and
- * kurtosis of ax unchanged to 1e-6 against a rk8pd rtol 1e-11 reference).
+ * 1/2 -> 150k evaluations, 1 -> 142k, with RMS, peak and kurtosis of ax
+ * unchanged to 1e-6 against a rk8pd rtol 1e-11 reference).
  */
 #ifndef DENTSIM_SIM_H
 #define DENTSIM_SIM_H

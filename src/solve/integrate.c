@@ -39,9 +39,8 @@ static int sim_rhs(double t, const double y[], double dydt[], void *params)
 static const gsl_odeiv2_step_type *sim_stepper(const char *name)
 {
     /* Default: Cash–Karp 4(5), chosen by measurement (bench/steppers.sh):
-     * steps are bounded by the output rate and the defect cap, not by the
-     * error estimate, so the cheapest adequate stepper wins: 6 evaluations
-     * a step against rk8pd's 13, with RMS/peak/kurtosis within 2e-6 of a
+     * on the default case it needs 1.50e5 evaluations, rk8pd 1.76e5 and
+     * rkf45 1.97e5, all with RMS/peak/kurtosis within 3e-6 of a rk8pd
      * rtol 1e-11 reference. */
     if (!name || !strcmp(name, "rkck"))
         return gsl_odeiv2_step_rkck;
@@ -127,7 +126,8 @@ static int sim_fail(int st, double t, double h, ds_error *err)
  * p is the stepper's order (GSL's, as its own controller uses).  GSL's
  * hadjust is the elementary controller (beta = 0); on this problem its steps
  * oscillate between growth and rejection (18 % of trials rejected, against
- * ~5 % with beta = 0.04, at the same accuracy; bench/steppers.sh). */
+ * 10 % with beta = 0.04 at the same accuracy, and 2.7 % once the steps land
+ * on the envelope's slope jumps). */
 
 static double sim_error_norm(const sim_work *w, size_t dim, double h)
 {
