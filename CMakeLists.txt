@@ -12,7 +12,7 @@ set(CMAKE_C_FLAGS_RELEASE "-O2")
 option(DENTSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(DEPS REQUIRED IMPORTED_TARGET gsl fftw3 inih libcjson matio plplot soxr)
+pkg_check_modules(DEPS REQUIRED IMPORTED_TARGET gsl fftw3 inih libcjson matio plplot soxr libpng)
 find_package(Threads REQUIRED)
 
 set(DS_WARNINGS -Wall -Wextra -Wshadow -Wconversion -Wmissing-prototypes

@@ -4,7 +4,7 @@
 # fresh Debian machine (uses sudo otherwise).
 set -eu
 PACKAGES="build-essential cmake pkg-config libgsl-dev libfftw3-dev libinih-dev
-libcjson-dev libmatio-dev libplplot-dev plplot-driver-cairo libsoxr-dev
+libcjson-dev libmatio-dev libplplot-dev plplot-driver-cairo libsoxr-dev libpng-dev
 python3-numpy python3-scipy"
 missing=""
 for p in $PACKAGES; do

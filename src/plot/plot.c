@@ -6,9 +6,12 @@
  *      points inside the x limits (plus one neighbour each side, so lines
  *      run to the edge), decimate to min/max per pixel column, take log10
  *      for a log axis (no PLplot, no lock);
- *   3. for each of "pngcairo" and "svgcairo": open a temporary file, and,
- *      under the plot lock, create a fresh PLplot stream that writes to it,
- *      draw, end the stream; then rename the file into place.
+ *   3. for the PNG and the SVG: open a temporary file, and, under the plot
+ *      lock, create a fresh PLplot stream, draw, end the stream; then rename
+ *      the file into place.  The SVG stream ("svgcairo") writes the file
+ *      itself; the PNG is drawn by "memcairo" (the same cairo rendering)
+ *      into an RGB buffer and encoded by png_write.c, whose faster zlib
+ *      settings took the run with its figures from 0.30 s to 0.21 s.
  *
  * The plot lock.  PLplot keeps process-wide state: the stream table and the
  * current stream (every pl* call acts on "the current stream"), the abort
@@ -33,6 +36,7 @@
 #include <math.h>
 #include <plplot/plplot.h>
 #include <pthread.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -40,6 +44,7 @@
 #include <unistd.h>
 
 #include "dentsim/outfile.h"
+#include "png_write.h"
 
 static pthread_mutex_t plot_lock = PTHREAD_MUTEX_INITIALIZER;
 static char plot_abort_msg[256]; /* guarded by plot_lock */
@@ -595,14 +600,30 @@ static int device_available(const char *dev)
  * still open), or 1 if PLplot aborted (message in plot_abort_msg). */
 static int render_locked(const prep_figure *pf, const char *dev, FILE *fp)
 {
-    if (!device_available(dev))
+    /* PNG: drawn by memcairo into an RGB buffer, encoded by png_write.c */
+    bool mem = strcmp(dev, "pngcairo") == 0;
+    if (!device_available(mem ? "memcairo" : dev))
         return -1;
+    unsigned char *rgb = NULL;
+    size_t bytes = (size_t)pf->width * (size_t)pf->height * 3u;
+    if (mem) {
+        rgb = malloc(bytes);
+        if (!rgb) {
+            snprintf(plot_abort_msg, sizeof plot_abort_msg, "out of memory for the image");
+            fclose(fp);
+            return 1;
+        }
+        memset(rgb, 255, bytes); /* memcairo draws over what the buffer holds */
+    }
     PLINT strm = 0;
     plot_abort_msg[0] = '\0';
     plsabort(abort_handler);
     plmkstrm(&strm);
-    plsdev(dev);
-    plsfile(fp);
+    plsdev(mem ? "memcairo" : dev);
+    if (mem)
+        plsmem((PLINT)pf->width, (PLINT)pf->height, rgb);
+    else
+        plsfile(fp);
     plspage(0.0, 0.0, (PLINT)pf->width, (PLINT)pf->height, 0, 0);
     plscmap0n(NCOL0);
     for (PLINT i = 0; i < NCOL0; i++)
@@ -613,12 +634,26 @@ static int render_locked(const prep_figure *pf, const char *dev, FILE *fp)
     draw_figure(pf);
     plend1();
     plsabort(NULL);
-    return plot_abort_msg[0] ? 1 : 0;
+    int r = plot_abort_msg[0] ? 1 : 0;
+    if (mem) {
+        if (r == 0 && ds_png_write_rgb(fp, rgb, (int)pf->width, (int)pf->height) != 0) {
+            snprintf(plot_abort_msg, sizeof plot_abort_msg, "the PNG could not be encoded");
+            r = 1;
+        }
+        if (fclose(fp) != 0 && r == 0) {
+            snprintf(plot_abort_msg, sizeof plot_abort_msg, "the PNG could not be written");
+            r = 1;
+        }
+        free(rgb);
+    }
+    return r;
 }
 
 /* cairo's SVG surface writes width="1200pt" height="800pt" with a viewBox of
  * the same numbers; make them px (same length, so patched in place), which
- * is the size that was asked for.  Then fsync, as ds_outfile_commit does. */
+ * is the size that was asked for.  No fsync, as in ds_outfile_commit: the
+ * rename after a complete write is atomic for every reader (8 fsyncs were
+ * ~10 % of a default run with its figures). */
 static int finish_tmp(const char *tmp, int svg)
 {
     FILE *fp = fopen(tmp, svg ? "r+b" : "rb");
@@ -642,7 +677,6 @@ static int finish_tmp(const char *tmp, int svg)
     }
     struct stat st;
     bad |= fstat(fileno(fp), &st) != 0 || st.st_size == 0;
-    bad |= fsync(fileno(fp)) != 0;
     bad |= fclose(fp) != 0;
     return bad ? -1 : 0;
 }
