@@ -595,35 +595,24 @@ static int device_available(const char *dev)
     return 0;
 }
 
-/* With plot_lock held: a fresh stream drawing pf into fp (which PLplot
- * closes at plend1).  Returns 0, or -1 if the device is missing (fp is then
- * still open), or 1 if PLplot aborted (message in plot_abort_msg). */
-static int render_locked(const prep_figure *pf, const char *dev, FILE *fp)
+/* With plot_lock held: a fresh stream drawing pf, into fp (a file device,
+ * which closes fp at plend1) or, with fp NULL, into the RGB buffer rgb
+ * (memcairo; width x height x 3 bytes, white on entry).  Returns 0, or -1 if
+ * the device is missing (fp is then still open), or 1 if PLplot aborted
+ * (message in plot_abort_msg). */
+static int render_locked(const prep_figure *pf, const char *dev, FILE *fp, unsigned char *rgb)
 {
-    /* PNG: drawn by memcairo into an RGB buffer, encoded by png_write.c */
-    bool mem = strcmp(dev, "pngcairo") == 0;
-    if (!device_available(mem ? "memcairo" : dev))
+    if (!device_available(dev))
         return -1;
-    unsigned char *rgb = NULL;
-    size_t bytes = (size_t)pf->width * (size_t)pf->height * 3u;
-    if (mem) {
-        rgb = malloc(bytes);
-        if (!rgb) {
-            snprintf(plot_abort_msg, sizeof plot_abort_msg, "out of memory for the image");
-            fclose(fp);
-            return 1;
-        }
-        memset(rgb, 255, bytes); /* memcairo draws over what the buffer holds */
-    }
     PLINT strm = 0;
     plot_abort_msg[0] = '\0';
     plsabort(abort_handler);
     plmkstrm(&strm);
-    plsdev(mem ? "memcairo" : dev);
-    if (mem)
-        plsmem((PLINT)pf->width, (PLINT)pf->height, rgb);
-    else
+    plsdev(dev);
+    if (fp)
         plsfile(fp);
+    else
+        plsmem((PLINT)pf->width, (PLINT)pf->height, rgb);
     plspage(0.0, 0.0, (PLINT)pf->width, (PLINT)pf->height, 0, 0);
     plscmap0n(NCOL0);
     for (PLINT i = 0; i < NCOL0; i++)
@@ -634,18 +623,39 @@ static int render_locked(const prep_figure *pf, const char *dev, FILE *fp)
     draw_figure(pf);
     plend1();
     plsabort(NULL);
-    int r = plot_abort_msg[0] ? 1 : 0;
-    if (mem) {
-        if (r == 0 && ds_png_write_rgb(fp, rgb, (int)pf->width, (int)pf->height) != 0) {
-            snprintf(plot_abort_msg, sizeof plot_abort_msg, "the PNG could not be encoded");
-            r = 1;
-        }
-        if (fclose(fp) != 0 && r == 0) {
-            snprintf(plot_abort_msg, sizeof plot_abort_msg, "the PNG could not be written");
-            r = 1;
-        }
-        free(rgb);
+    return plot_abort_msg[0] ? 1 : 0;
+}
+
+/* The PNG: memcairo draws into a white buffer under the lock (the same
+ * cairo rendering as pngcairo), png_write.c encodes it outside the lock.
+ * Same returns as render_locked; fp is closed here in every case but -1. */
+static int render_png(const prep_figure *pf, FILE *fp, char *msg, size_t cap)
+{
+    size_t bytes = (size_t)pf->width * (size_t)pf->height * 3u;
+    unsigned char *rgb = malloc(bytes);
+    if (!rgb) {
+        snprintf(msg, cap, "out of memory for a %d x %d image", pf->width, pf->height);
+        fclose(fp);
+        return 1;
     }
+    memset(rgb, 255, bytes); /* memcairo draws over what the buffer holds */
+    pthread_mutex_lock(&plot_lock);
+    int r = render_locked(pf, "memcairo", NULL, rgb);
+    snprintf(msg, cap, "%s", plot_abort_msg);
+    pthread_mutex_unlock(&plot_lock);
+    if (r < 0) {
+        free(rgb);
+        return r;
+    }
+    if (r == 0 && ds_png_write_rgb(fp, rgb, pf->width, pf->height) != 0) {
+        snprintf(msg, cap, "the PNG could not be encoded");
+        r = 1;
+    }
+    if (fclose(fp) != 0 && r == 0) {
+        snprintf(msg, cap, "the PNG could not be written");
+        r = 1;
+    }
+    free(rgb);
     return r;
 }
 
@@ -689,10 +699,15 @@ static int render_file(const prep_figure *pf, const char *dev, const char *path,
     if (!fp)
         return ds_error_set(err, DS_ERR_IO, "cannot write plot %s: %s", path, strerror(errno));
     char msg[sizeof plot_abort_msg];
-    pthread_mutex_lock(&plot_lock);
-    int r = render_locked(pf, dev, fp);
-    memcpy(msg, plot_abort_msg, sizeof msg);
-    pthread_mutex_unlock(&plot_lock);
+    int r;
+    if (strcmp(dev, "memcairo") == 0) {
+        r = render_png(pf, fp, msg, sizeof msg);
+    } else {
+        pthread_mutex_lock(&plot_lock);
+        r = render_locked(pf, dev, fp, NULL);
+        memcpy(msg, plot_abort_msg, sizeof msg);
+        pthread_mutex_unlock(&plot_lock);
+    }
     if (r < 0) {
         fclose(fp);
         remove(tmp);
@@ -730,7 +745,7 @@ int ds_plot_write(const ds_plot_figure *fig, const char *path_stem, int width_px
     prep_figure pf;
     st = prepare(fig, width_px, height_px, &pf, err);
     if (!st)
-        st = render_file(&pf, "pngcairo", png, err);
+        st = render_file(&pf, "memcairo", png, err);
     if (!st) {
         st = render_file(&pf, "svgcairo", svg, err);
         if (st)
