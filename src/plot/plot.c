@@ -36,7 +36,6 @@
 #include <math.h>
 #include <plplot/plplot.h>
 #include <pthread.h>
-#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
