@@ -127,9 +127,10 @@ double ds_defect_narrowest(const ds_defect *d);
  * off: e = z evaluated exactly; shape none). */
 double ds_defect_grid_step(const ds_defect *d);
 double ds_defect_grid_error(const ds_defect *d);
-/* Slope jumps of the tabulated envelope, m, increasing (*s points into the
- * defect; valid while it lives): where the ball's contact jumps between
- * support points.  0 without a table or when there are more than 32. */
+/* Slope jumps of the envelope, m, increasing (*s points into the defect;
+ * valid while it lives): where the ball's contact jumps between support
+ * points (found in the table), or with the envelope off the shape's own
+ * kinks (ds_defect_type.kinks).  0 when unknown or more than 32. */
 size_t ds_defect_kinks(const ds_defect *d, const double **s);
 /* The dented race, its radius R (m) and the rolling radius R_x (m). */
 ds_race ds_defect_race(const ds_defect *d);

@@ -78,6 +78,27 @@ static double defect_cap_zone(const ds_envelope *t, double w)
     return fmin(t->zone, reach + w);
 }
 
+/* Point contact (e = z): the slope jumps of e are the shape's own kinks,
+ * sorted into the same list the table would fill (none if the shape lists
+ * none or more than fit). */
+static void defect_profile_kinks(ds_defect *d)
+{
+    ds_envelope *t = &d->env;
+    t->n_kinks = 0;
+    if (!d->type->kinks)
+        return;
+    size_t n = d->type->kinks(&d->p, t->kinks, DS_ENVELOPE_KINKS_MAX);
+    if (n > DS_ENVELOPE_KINKS_MAX)
+        return;
+    for (size_t i = 1; i < n; i++) /* insertion sort: a handful of points */
+        for (size_t j = i; j > 0 && t->kinks[j - 1] > t->kinks[j]; j--) {
+            double x = t->kinks[j];
+            t->kinks[j] = t->kinks[j - 1];
+            t->kinks[j - 1] = x;
+        }
+    t->n_kinks = n;
+}
+
 static int setup(ds_defect *d, const ds_dent_params *p, const ds_geometry *g, ds_error *err)
 {
     d->type = ds_defect_type_find(p->shape);
@@ -102,6 +123,7 @@ static int setup(ds_defect *d, const ds_dent_params *p, const ds_geometry *g, ds
         return DS_OK;
     if (!p->ball_envelope) {
         d->zone = d->cap_zone = d->type->extent(p);
+        defect_profile_kinks(d);
         return check_size(d, g->balls, err);
     }
     /* The table is cheap (a few ms) and bounded in size (DS_DEFECT_GRID_MAX
@@ -156,7 +178,7 @@ double ds_defect_grid_error(const ds_defect *d) { return d->table ? d->env.error
 size_t ds_defect_kinks(const ds_defect *d, const double **s)
 {
     *s = d->env.kinks;
-    return d->table ? d->env.n_kinks : 0;
+    return d->env.n_kinks;
 }
 ds_race ds_defect_race(const ds_defect *d) { return d->race; }
 double ds_defect_race_radius(const ds_defect *d) { return d->race_radius; }
