@@ -11,7 +11,7 @@
  *      the file into place.  The SVG stream ("svgcairo") writes the file
  *      itself; the PNG is drawn by "memcairo" (the same cairo rendering)
  *      into an RGB buffer and encoded by png_write.c, whose faster zlib
- *      settings took the run with its figures from 0.30 s to 0.21 s.
+ *      settings took the run with its figures from 0.30 s to 0.24 s.
  *
  * The plot lock.  PLplot keeps process-wide state: the stream table and the
  * current stream (every pl* call acts on "the current stream"), the abort

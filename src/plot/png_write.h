@@ -3,11 +3,11 @@
  * The figures are drawn by PLplot's memcairo driver into memory and encoded
  * here, rather than by its pngcairo driver, because cairo's PNG writer uses
  * zlib's default level and libpng's adaptive filters: that encoding was 40 %
- * of a default `dentsim run` with its figures.  Here: zlib level 1 and the
+ * of a default `dentsim run` with its figures.  Here: zlib level 4 and the
  * Up filter (each byte minus the one a row above), which suits line plots
- * on a flat background: the run with its 4 figures took 0.21 s instead of
- * 0.30 s, the 4 PNGs 577 kB instead of 457 kB (Sub: 835 kB; no filter:
- * 700 kB; level 6 with Sub: 0.25 s, 789 kB). */
+ * on a flat background.  The run with its 4 figures, best of 3: 0.24 s
+ * (0.30 s with pngcairo), PNGs 499 kB (457 kB); level 1: 0.23 s, 577 kB;
+ * level 6: 0.28 s, 466 kB; the Sub filter at level 1: 835 kB. */
 #ifndef DS_PLOT_PNG_WRITE_H
 #define DS_PLOT_PNG_WRITE_H
 
