@@ -10,7 +10,9 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 dentsim=${1:-$root/build/dentsim}
+dentsim=$(cd "$(dirname "$dentsim")" && pwd)/$(basename "$dentsim")
 data=${2:-$root/../shared/data/cwru}
+data=$(cd "$data" && pwd)
 python=${PYTHON:-/usr/bin/python3}
 out=$root/docs/validation
 work=$(mktemp -d)
@@ -18,12 +20,15 @@ trap 'rm -rf "$work"' EXIT
 mkdir -p "$out"
 
 
+# analysed from their own directories, so that analysis.json names each
+# source by its name (the run directory, the recording's file), not by a
+# temporary path
 for c in or007 ir007; do
     "$dentsim" run "$here/$c.ini" -o "$work/$c" --force --no-plots >/dev/null
-    "$dentsim" analyze "$work/$c" -o "$out/sim_$c" >/dev/null
+    (cd "$work" && "$dentsim" analyze "$c" -o "$out/sim_$c" >/dev/null)
 done
-"$dentsim" analyze "$data/12k_Drive_End_OR007_at6_0_130.mat" -o "$out/rec_130" >/dev/null
-"$dentsim" analyze "$data/12k_Drive_End_IR007_0_105.mat" -o "$out/rec_105" >/dev/null
+(cd "$data" && "$dentsim" analyze 12k_Drive_End_OR007_at6_0_130.mat -o "$out/rec_130" >/dev/null)
+(cd "$data" && "$dentsim" analyze 12k_Drive_End_IR007_0_105.mat -o "$out/rec_105" >/dev/null)
 # keep the Markdown's figures small: PNG only, no CSV or SVG copies
 for d in "$out"/sim_* "$out"/rec_*; do
     rm -f "$d"/*.svg "$d"/*.csv
