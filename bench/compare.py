@@ -98,8 +98,14 @@ def main(argv):
     # measured if it ran 1 s, else its one-off set-up plus its integration
     # scaled to the 1 s case's integrated time.
     full = ref["settle_seconds"] + 1.0
-    setup = ref["wall_setup_seconds"]
-    ref_wall_1s = setup + (ref["wall_seconds"] - setup) * full / ref_int
+
+    def wall_1s(r):
+        """A reference run's wall time for the 1 s case: its set-up plus its
+        integration scaled to the 1 s case's integrated time."""
+        return r["wall_setup_seconds"] + (r["wall_seconds"] - r["wall_setup_seconds"]) * full \
+            / r["integrated_seconds"]
+
+    ref_wall_1s = wall_1s(ref)
     ref_wps = ref_wall_1s / full
     scaled = "" if abs(ref["simulated_seconds"] - 1.0) < 1e-12 else \
         " (scaled from a %.3g s run)" % ref["simulated_seconds"]
@@ -192,8 +198,7 @@ def main(argv):
     if os.path.exists(m_path):
         matched = json.load(open(m_path))
         m_int = matched["integrated_seconds"]
-        m_setup = matched["wall_setup_seconds"]
-        m_wall_1s = m_setup + (matched["wall_seconds"] - m_setup) * full / m_int
+        m_wall_1s = wall_1s(matched)
         m_rms = rel(cs["rms"], matched["stats"]["ax"]["rms"]) if abs(
             matched["simulated_seconds"] - dur) < 1e-12 else float("nan")
         print()

@@ -78,12 +78,10 @@ static int spectra(ds_analysis *a, const double *x, size_t n, const ds_frequenci
     ds_fft_work_init(&w);
     /* One reservation for every step: the kurtogram's buffer is the largest. */
     size_t need = ds_kurtogram_work_length(n);
+    fftw_complex *X = NULL;
     int st = ds_fft_work_reserve(&w, need > n ? need : n, err);
-    fftw_complex *X = st ? NULL : fftw_alloc_complex(n);
-    if (!st && !X)
-        st = ds_error_set(err, DS_ERR_NOMEM, "analysis of %zu samples: out of memory", n);
     if (!st)
-        st = ds_fft_real_forward(&w, x, n, X, err);
+        st = ds_fft_real_forward(&w, x, n, "analysis", &X, err);
     size_t segment = opt ? opt->segment : 0; /* ds_spectrum_amplitude's rules */
     if (!st && (segment == 0 || (segment >= n && segment >= 16)))
         st = ds_spectrum_from_dft(&a->spectrum, X, n, a->fs, err);

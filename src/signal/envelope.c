@@ -89,9 +89,8 @@ int ds_envelope_spectrum(ds_spectrum *s, const double *x, size_t n, double fs, d
         return st;
     ds_fft_work w;
     ds_fft_work_init(&w);
-    fftw_complex *X = fftw_alloc_complex(n);
-    st = X ? ds_fft_real_forward(&w, x, n, X, err)
-           : ds_error_set(err, DS_ERR_NOMEM, "envelope of %zu samples: out of memory", n);
+    fftw_complex *X;
+    st = ds_fft_real_forward(&w, x, n, "envelope", &X, err);
     if (!st)
         st = ds_envelope_from_dft(s, &w, X, n, fs, lo_hz, hi_hz, err);
     fftw_free(X);

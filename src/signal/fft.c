@@ -93,17 +93,26 @@ int ds_fft_c2c(ds_fft_work *w, size_t n, int sign, fftw_complex *in, fftw_comple
     return DS_OK;
 }
 
-int ds_fft_real_forward(ds_fft_work *w, const double *x, size_t n, fftw_complex *X,
-                        ds_error *err)
+int ds_fft_real_forward(ds_fft_work *w, const double *x, size_t n, const char *what,
+                        fftw_complex **X, ds_error *err)
 {
-    int st = ds_fft_check_length(n, "FFT", err);
+    *X = NULL;
+    int st = ds_fft_check_length(n, what, err);
     if (!st)
         st = ds_fft_work_reserve(w, n, err);
     if (st)
         return st;
+    fftw_complex *out = fftw_alloc_complex(n);
+    if (!out)
+        return ds_error_set(err, DS_ERR_NOMEM, "%s of %zu samples: out of memory", what, n);
     for (size_t k = 0; k < n; k++) {
         w->a[k][0] = x[k];
         w->a[k][1] = 0.0;
     }
-    return ds_fft_c2c(w, n, FFTW_FORWARD, w->a, X, err);
+    st = ds_fft_c2c(w, n, FFTW_FORWARD, w->a, out, err);
+    if (st)
+        fftw_free(out);
+    else
+        *X = out;
+    return st;
 }

@@ -83,9 +83,10 @@ int ds_fft_c2c(ds_fft_work *w, size_t n, int sign, fftw_complex *in, fftw_comple
                ds_error *err);
 
 /* The DFT X_j = sum_k x_k e^{-2 pi i jk/n} of the real x[n], all n bins
- * (X_{n-j} = conj X_j up to round-off), into X[n] (from fftw_alloc_complex,
- * not w->a).  Uses w->a as input scratch (reserved here). */
-int ds_fft_real_forward(ds_fft_work *w, const double *x, size_t n, fftw_complex *X,
-                        ds_error *err);
+ * (X_{n-j} = conj X_j up to round-off), into a new array *X (fftw_free it;
+ * NULL on failure).  Uses w->a as input scratch (reserved here); `what`
+ * names the caller in error messages. */
+int ds_fft_real_forward(ds_fft_work *w, const double *x, size_t n, const char *what,
+                        fftw_complex **X, ds_error *err);
 
 #endif

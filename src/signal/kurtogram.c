@@ -249,11 +249,10 @@ int ds_kurtogram_compute(ds_kurtogram *kg, const double *x, size_t n, double fs,
         return st;
     ds_fft_work w;
     ds_fft_work_init(&w);
-    fftw_complex *X = fftw_alloc_complex(n);
-    st = X ? ds_fft_work_reserve(&w, ds_kurtogram_work_length(n), err)
-           : ds_error_set(err, DS_ERR_NOMEM, "kurtogram of %zu samples: out of memory", n);
+    fftw_complex *X = NULL;
+    st = ds_fft_work_reserve(&w, ds_kurtogram_work_length(n), err);
     if (!st)
-        st = ds_fft_real_forward(&w, x, n, X, err);
+        st = ds_fft_real_forward(&w, x, n, "kurtogram", &X, err);
     if (!st)
         st = ds_kurtogram_from_dft(kg, &w, X, n, fs, opt, err);
     fftw_free(X);
@@ -289,9 +288,8 @@ int ds_band_kurtosis(const double *x, size_t n, double fs, double lo_hz, double 
         return st;
     ds_fft_work w;
     ds_fft_work_init(&w);
-    fftw_complex *X = fftw_alloc_complex(n);
-    st = X ? ds_fft_real_forward(&w, x, n, X, err)
-           : ds_error_set(err, DS_ERR_NOMEM, "kurtogram of %zu samples: out of memory", n);
+    fftw_complex *X;
+    st = ds_fft_real_forward(&w, x, n, "kurtogram", &X, err);
     if (!st)
         st = ds_band_kurtosis_from_dft(&w, X, n, fs, lo_hz, hi_hz, kurtosis, err);
     fftw_free(X);

@@ -302,18 +302,15 @@ int ds_simulate(const ds_sim_request *rq, ds_sim_stats *stats, ds_error *err)
         }
         /* Zones: while no ball is inside, the next entry time stays what the
          * last query said, so the query is repeated only inside a zone or
-         * once that entry is reached. */
-        double cap = INFINITY, t1 = t_end;
-        bool inside = false;
-        double t_event = INFINITY;
+         * once that entry is reached.  A step never runs past t_event: a
+         * ball's entry into a zone, or inside one its next slope jump. */
+        double cap = INFINITY, t1 = t_end, t_event = free_until;
         if (!(w.t < free_until)) {
-            inside = ds_zones_query(&zones, &m->sys, w.t, &t_event, &cap);
+            bool inside = ds_zones_query(&zones, &m->sys, w.t, &t_event, &cap);
             free_until = inside ? -INFINITY : t_event; /* inside: ask again next step */
         }
-        if (!inside && free_until < t1)
-            t1 = free_until; /* never step over a ball's entry into a defect zone */
-        if (inside && t_event < t1)
-            t1 = t_event; /* land on the envelope's slope jumps */
+        if (t_event < t1)
+            t1 = t_event;
         double hs = 0.0;
         st = sim_step(&w, &sys, t1, cap, &hs, err);
         if (st == DS_OK)

@@ -41,9 +41,11 @@ static double zones_next_kink(const ds_zones *z, int i, double psi)
     return INFINITY;
 }
 
-/* Called once per integrator step: one fmod per defect, then each ball by
- * adding its spacing (the balls are equally spaced in their nominal,
- * slip-free positions; slip is covered by the widened half-angle). */
+/* Called for every step inside a zone and once per entry outside (the
+ * integrator keeps the entry time meanwhile): one angle reduction per
+ * defect, then each ball by adding its spacing (the balls are equally
+ * spaced in their nominal, slip-free positions; slip is covered by the
+ * widened half-angle). */
 bool ds_zones_query(const ds_zones *z, const ds_system *s, double t, double *t_next,
                     double *hcap)
 {
