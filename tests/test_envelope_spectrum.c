@@ -6,11 +6,16 @@
  *    107 Hz in Gaussian noise, fs 12 kHz: its envelope lines are 107 Hz and
  *    harmonics, and its impulsive band holds 3 kHz; the fault-line search
  *    finds them with the speed 1.5 % off, and flags a line another
- *    family's harmonic shares. */
+ *    family's harmonic shares;
+ *  - the same bursts under a tone 30 times their peak: the kurtogram finds
+ *    them (a band without the tone, holding less than the bursts' own share
+ *    of the power, 6e-5, and the share GSL's FFT gives), unless candidates
+ *    must hold 1 % of the power (DS_BAND_MIN_POWER_SHARE). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 
+#include <gsl/gsl_fft_real.h>
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 
@@ -118,7 +123,7 @@ static void test_bursts(void)
     check_rel("clean bursts have the spectral kurtosis of a decaying exponential", K0, want, 0.1);
     free(clean);
 
-    ds_kurtogram_options wide = {6, 400.0};
+    ds_kurtogram_options wide = {6, 400.0, 0.0};
     check_int("kurtogram with bands at least 400 Hz wide succeeds",
               ds_kurtogram_compute(&kg, x, n, FS, &wide, &err), DS_OK);
     check_true("the wide band holds 3 kHz", kg.best_lo_hz <= F_RES && F_RES <= kg.best_hi_hz);
@@ -216,9 +221,75 @@ static void test_bursts(void)
     free(w);
 }
 
+static double mean_square(const double *x, size_t n)
+{
+    double m = 0.0, s = 0.0;
+    for (size_t k = 0; k < n; k++)
+        m += x[k];
+    m /= (double)n;
+    for (size_t k = 0; k < n; k++)
+        s += (x[k] - m) * (x[k] - m);
+    return s / (double)n;
+}
+
+/* Share of x's power (bin 0 left out) in the bins of [lo, hi) Hz and the
+ * Nyquist bin when hi = fs/2, by GSL's mixed-radix real FFT: an oracle
+ * independent of FFTW and of the kurtogram's band buffers. */
+static double band_share(const double *x, size_t n, double lo, double hi)
+{
+    double *y = malloc(n * sizeof *y);
+    for (size_t k = 0; k < n; k++)
+        y[k] = x[k];
+    gsl_fft_real_wavetable *wt = gsl_fft_real_wavetable_alloc(n);
+    gsl_fft_real_workspace *ws = gsl_fft_real_workspace_alloc(n);
+    gsl_fft_real_transform(y, 1, n, wt, ws);
+    double in = 0.0, all = 0.0, df = FS / (double)n;
+    for (size_t j = 1; j <= n / 2; j++) {
+        double re = y[2 * j - 1], im = 2 * j < n ? y[2 * j] : 0.0, p = re * re + im * im;
+        all += p;
+        if ((double)j * df >= lo - 1e-9 && ((double)j * df < hi - 1e-9 || j == n / 2))
+            in += p;
+    }
+    gsl_fft_real_wavetable_free(wt);
+    gsl_fft_real_workspace_free(ws);
+    free(y);
+    return in / all;
+}
+
+static void test_power_floor(void)
+{
+    size_t n = (size_t)(FS * DUR);
+    double *b = bursts(n, 0.0, 0.0, 7), *x = bursts(n, 0.02, 30.0, 7);
+    double share = mean_square(b, n) / mean_square(x, n);
+    printf("      bursts' share of the power: %.3g\n", share);
+    ds_error err;
+    ds_kurtogram kg;
+    ds_kurtogram_options all = {6, 0.0, 0.0}, floor = {6, 0.0, DS_BAND_MIN_POWER_SHARE};
+    check_int("kurtogram without a power floor succeeds",
+              ds_kurtogram_compute(&kg, x, n, FS, &all, &err), DS_OK);
+    printf("      no floor: level %g band %g-%g Hz, K = %g\n", kg.best_level, kg.best_lo_hz,
+           kg.best_hi_hz, kg.best_kurtosis);
+    check_true("  its band leaves out the 500 Hz tone", kg.best_lo_hz > 500.0 || kg.best_hi_hz < 500.0);
+    check_true("  it holds less power than the bursts have (time domain)", kg.best_power_share < share);
+    check_rel("  its power share is the one GSL's FFT gives", kg.best_power_share,
+              band_share(x, n, kg.best_lo_hz, kg.best_hi_hz), 1e-6);
+    check_true("  below the floor", kg.best_power_share < DS_BAND_MIN_POWER_SHARE);
+    ds_kurtogram_free(&kg);
+    check_int("kurtogram with the floor succeeds",
+              ds_kurtogram_compute(&kg, x, n, FS, &floor, &err), DS_OK);
+    check_true("  its band holds at least 1 % of the power",
+               kg.best_power_share >= DS_BAND_MIN_POWER_SHARE);
+    check_true("  and not the bursts' band alone: it holds the 500 Hz tone",
+               kg.best_lo_hz <= 500.0 && 500.0 <= kg.best_hi_hz);
+    ds_kurtogram_free(&kg);
+    free(b);
+    free(x);
+}
+
 int main(void)
 {
     test_am();
     test_bursts();
+    test_power_floor();
     return check_summary();
 }

@@ -68,8 +68,7 @@ def analyse(dentsim, path):
 
 def simulated(dentsim):
     """(case, SNR dB, seed, truth, analysis JSON) of each simulated record."""
-    cases = [("healthy.ini", "none", snr, seed) for snr in (20, 10, 0) for seed in (1, 2)]
-    cases += [("healthy.ini", "none", snr, 1) for snr in (30, 40)]
+    cases = [("healthy.ini", "none", snr, seed) for snr in (40, 30, 20, 10, 0) for seed in (1, 2)]
     cases += [(ini, truth, snr, 1) for snr in (20, 0)
               for ini, truth in (("dent_outer.ini", "outer race"), ("dent_inner.ini", "inner race"))]
     out = []
@@ -89,8 +88,7 @@ def simulated(dentsim):
 def markdown_simulated(sims):
     w = print
     w("Simulated records (`examples/*.ini`, 0.5 s at 48 kHz, slip 1 %, white measurement "
-      "noise; the cases of tests/test_diagnosis_sim.sh, and the healthy bearing at 30 and "
-      "40 dB, which the test leaves out):")
+      "noise; the cases of tests/test_diagnosis_sim.sh):")
     w()
     w("| case | SNR (dB) | seed | truth | detection | diagnosis | kurtosis | band SK | "
       "band power share |")
@@ -103,14 +101,18 @@ def markdown_simulated(sims):
           f"{'**' if ok else ''}{comp}{'**' if ok else ''} | {e['kurtosis']:.2f} | "
           f"{e['band_spectral_kurtosis']:.3g} | {e['band_power_fraction']:.2g} |")
     w()
-    w("Where the healthy model at 30 or 40 dB is not called healthy (table) the cause is "
-      "its own: its balls enter the load zone (clearance 10 µm) with a small jerk each, "
-      "periodic at BPFO, and once the noise is weak enough the band that holds those jerks "
-      "is impulsive (when that band holds under 0.1 % of the power it is disregarded, and the "
-      "record is healthy again). "
-      "The jerks are far weaker than a dent's impacts, but the detection uses only "
-      "scale-free figures (kurtosis, spectral kurtosis, ratios to the median), which cannot "
-      "tell a weak impulse from a strong one; a baseline (`--baseline`) or an absolute level would.")
+    wrong = [f"{ini} at {snr} dB" for ini, snr, seed, t, a in sims
+             if a["diagnosis"]["component"] != t]
+    w("Every simulated record is called right." if not wrong else
+      "Called wrong: " + ", ".join(wrong) + ".")
+    w("The healthy bearing's balls enter the load zone (clearance 10 µm) with a small jerk "
+      "each, periodic at BPFO; with weak noise (30 dB and above) the band that holds those "
+      "jerks is impulsive, but it holds about 0.1 % of the record's power, below the 1 % a "
+      "band must hold to be a candidate of the kurtogram or evidence of the detection "
+      "(docs/model.md §10). The jerks are far weaker than a dent's impacts; the detection "
+      "uses only scale-free figures (kurtosis, spectral kurtosis, power shares, ratios to the "
+      "median), so a dent whose impacts hold less than 1 % of the power in every band and "
+      "leave the kurtosis below 4.5 would be missed; a baseline (`--baseline`) helps there.")
     w()
 
 
@@ -171,19 +173,17 @@ def markdown(rows, data, dentsim):
       f"{sum(r['state'] == 'damaged' for r in balls)} detected as damaged. "
       f"Called healthy although damaged: {', '.join(quiet) if quiet else 'none'}.")
     w()
+    quiet_sk = max((r["band_sk"] for r in rows if r["record"] in quiet), default=float("nan"))
     w("Why: a record is called healthy only when it is not impulsive — kurtosis below 4.5 "
-      "and no band holding at least 0.1 % of the power with spectral kurtosis 2 or more. "
-      "The records so called have kurtosis near the Gaussian 3 and their kurtogram picks a "
-      "band near the Nyquist frequency that holds almost none of the power (its spectral "
-      f"kurtosis, however large, says nothing about the bearing); in the 2–5 kHz band their "
-      f"spectral kurtosis is at most {sk25:.2f} (`dentsim analyze FILE --band 2000:5000`). That "
+      "and no band holding at least 1 % of the power with spectral kurtosis 2 or more. "
+      "The records so called have kurtosis near the Gaussian 3, and the band their kurtogram "
+      f"picks has spectral kurtosis at most {quiet_sk:.2f}; in the 2–5 kHz band it is at most "
+      f"{sk25:.2f} (`dentsim analyze FILE --band 2000:5000`). That "
       "the CWRU ball faults are hard to see is the finding of Smith & Randall's benchmark "
       "study of this data set (MSSP 64–65 (2015) 100–131): most ball-fault records show no "
       "ball-fault signature in the envelope spectrum. The impulsive ball records "
       f"({', '.join(loud)}) are called damaged, type undetermined: no BSF or 2 BSF line "
-      "stands out with support. "
-      "The kurtogram's choice of near-empty bands is the analysis's, not the verdict's; a "
-      "power floor for its candidates would be the next step.")
+      "stands out with support.")
     w()
 
 

@@ -27,6 +27,11 @@ def band_stats(data, fname, var):
     return share, centroid, f[np.argmax(p)]
 
 
+def khz(a):
+    lo, hi = a["envelope"]["band_hz"]
+    return f"{lo / 1000:g}–{hi / 1000:g} kHz"
+
+
 def seconds(a):
     return a["stats"]["n"] / a["sample_rate"]
 
@@ -76,9 +81,9 @@ def report(out, data, work):
         p(f"| {name} | {100 * b[0]:.1f} % | {b[1]:.0f} Hz | {b[2]:.0f} Hz | {lo:.0f}–{hi:.0f} Hz |")
     p("\nHence f_r = 3.2 kHz (between the two centroids, inside the band both "
       "records share), k_r = (2π f_r)² m_r = 4.0426e8 N/m for m_r = 1 kg, and "
-      "c_r = 2 ζ √(k_r m_r) = 2010.6 N s/m for ζ = 5 %. The kurtogram of record "
-      "130 picks 4.5–6 kHz, a narrow band of higher impulsiveness above the "
-      "energetic 2.5–4 kHz one; its envelope spectrum shows the same BPFO line.\n")
+      "c_r = 2 ζ √(k_r m_r) = 2010.6 N s/m for ζ = 5 %%. The kurtogram of record "
+      "130 picks %s, record 105 %s (candidates hold at least 1 %% of the power, "
+      "docs/model.md §10).\n" % (khz(r130), khz(r105)))
     p("## Envelope spectra\n")
     p("| | simulated | measured |")
     p("|---|---|---|")
@@ -127,9 +132,10 @@ def report(out, data, work):
       "in amplitude |")
     p("| resonance band | by construction | the resonator was tuned to 3.2 kHz from the "
       "recordings (above); the rig has several modes across 2.5–4 kHz, the model one |")
-    p("| kurtogram band of the outer race | no | record 130's kurtogram picks 4.5–6 kHz; "
-      "the simulated signal, with one resonance and white noise, is most impulsive over "
-      "the whole band |")
+    same = so["envelope"]["band_hz"] == r130["envelope"]["band_hz"]
+    p(f"| kurtogram band of the outer race | {'yes' if same else 'no'} | record 130's "
+      f"kurtogram picks {khz(r130)}, the simulated signal's {khz(so)} (one resonance at "
+      "3.2 kHz and white noise against the rig's several modes) |")
     p("| lines not related to the fault (FTF, BSF) | no | both show FTF/BSF-order lines of "
       "different heights; in the model they plausibly come from the cage-rate load "
       "modulation and slip redraws, on the rig from its mechanics: not investigated |")

@@ -96,7 +96,18 @@ int ds_band_envelope(double *env, double *band, const double *x, size_t n, doubl
 typedef struct ds_kurtogram_options {
     int levels;              /* deepest level K, 1..DS_KURTOGRAM_MAX_LEVEL; 0: 6 */
     double min_bandwidth_hz; /* narrower bands are not candidates, Hz; 0: all */
+    double min_power_share;  /* bands holding less of the record's power (bin 0
+                                left out) are not candidates, 1; 0: all */
 } ds_kurtogram_options;
+
+/* The share of a record's power below which a band's impulsiveness is not
+ * evidence of anything (dentsim's analysis passes it to the kurtogram, and
+ * the diagnosis disregards a given band below it): the CWRU baseline 97's
+ * top band (23-24 kHz, above the anti-alias filter, 3e-8 of the power) has
+ * SK 1100 on 2 s, and the simulated healthy bearing at 30 dB SNR has its
+ * load-zone jerks impulsive (SK 3.3) in a band of 1e-3 of the power;
+ * every CWRU fault record's impulsive band holds more than 1e-2. */
+#define DS_BAND_MIN_POWER_SHARE 1e-2
 
 /* Rows of the 1/3-binary tree: 1, 2, 3, 4, 6, 8, 12, ... 2^K bands, i.e.
  * Antoni's levels 0, 1, 1.6, 2, 2.6, 3, ... K.  The thirds put band centres
@@ -115,6 +126,8 @@ typedef struct ds_kurtogram {
     double best_lo_hz;  /* chosen band, Hz */
     double best_hi_hz;
     double best_kurtosis; /* its spectral kurtosis, 1 */
+    double best_power_share; /* its share of the record's power, 1 */
+    double power;       /* the record's power, sum of |X_k|^2 over bins 1.., (units)^2 */
 } ds_kurtogram;
 
 /* Fast kurtogram of x (the mean is removed first).  opt may be NULL
@@ -233,7 +246,7 @@ const char *ds_fault_family_label(int id);
  * noise; 4.25 for the simulated healthy bearing without noise, whose
  * varying compliance is periodic, not impacts) or the spectral kurtosis of
  * its demodulation band >= 2 (0 for Gaussian noise) while that band holds at
- * least 0.1 % of the record's power; strongly impulsive at 5
+ * least DS_BAND_MIN_POWER_SHARE (1 %) of the record's power; strongly impulsive at 5
  * and 5.  damaged: impulsive and a component stands out, or strongly
  * impulsive; healthy: not impulsive (lines without impacts are periodic
  * forcing, not a defect); undetermined: impulsive, no component.  A

@@ -59,7 +59,8 @@ static int choose_band(ds_analysis *a, ds_fft_work *w, const fftw_complex *X, si
         return ds_band_kurtosis_from_dft(w, X, n, a->fs, a->band_lo_hz, a->band_hi_hz,
                                          &a->band_kurtosis, err);
     }
-    ds_kurtogram_options ko = {opt ? opt->kurtogram_levels : 0, min_bandwidth(opt, f)};
+    ds_kurtogram_options ko = {opt ? opt->kurtogram_levels : 0, min_bandwidth(opt, f),
+                             DS_BAND_MIN_POWER_SHARE};
     ds_kurtogram kg;
     int st = ds_kurtogram_from_dft(&kg, w, X, n, a->fs, &ko, err);
     if (st)

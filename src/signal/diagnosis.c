@@ -22,10 +22,9 @@
 #define SK_IMPULSIVE 2.0
 #define KURTOSIS_STRONG 5.0
 #define SK_STRONG 5.0
-/* A band's spectral kurtosis is evidence only if the band holds this share
- * of the record's power: the CWRU baseline 97's top band (23-24 kHz, above
- * the anti-alias filter, 1e-5 of the power) has SK 1100 on 2 s. */
-#define BAND_POWER_MIN 1e-3
+/* A band's spectral kurtosis is evidence only if the band holds
+ * DS_BAND_MIN_POWER_SHARE of the record's power (dentsim/signal.h). */
+#define BAND_POWER_MIN DS_BAND_MIN_POWER_SHARE
 
 /* Baseline comparison: changed at or above, unchanged below. */
 #define BASE_RMS_CHANGED 2.0

@@ -88,7 +88,7 @@ static void buffer_load(band_buffer *bb, const fftw_complex *X, size_t a, size_t
 
 /* Spectral kurtosis of bins [a, b) of the DFT X (2(b-a)-1 <= bb->m). */
 static int band_kurtosis(band_buffer *bb, const fftw_complex *X, size_t a, size_t b, double *K,
-                         ds_error *err)
+                         double *power, ds_error *err)
 {
     buffer_load(bb, X, a, b);
     size_t m = bb->m;
@@ -102,6 +102,7 @@ static int band_kurtosis(band_buffer *bb, const fftw_complex *X, size_t a, size_
         s2 += e;
         s4 += e * e;
     }
+    *power = s2 / (double)m; /* Parseval: the sum of |X|^2 over the band */
     if (!(s2 > 0.0)) {
         *K = NAN;
         return DS_OK;
@@ -147,9 +148,10 @@ void ds_kurtogram_free(ds_kurtogram *kg)
 }
 
 /* Compute every band of row r into the kurtogram; update the best band. */
-static int kurtogram_row(ds_kurtogram *kg, band_buffer *bb,
-                         const fftw_complex *X, size_t n, int r, double min_bw, ds_error *err)
+static int kurtogram_row(ds_kurtogram *kg, band_buffer *bb, const fftw_complex *X, size_t n,
+                         int r, const ds_kurtogram_options *opt, ds_error *err)
 {
+    double min_bw = opt->min_bandwidth_hz, min_share = opt->min_power_share;
     size_t nb = n / 2 + 1;
     int bands = kg->bands[r];
     double width = kg->fs / (2.0 * bands);
@@ -172,10 +174,17 @@ static int kurtogram_row(ds_kurtogram *kg, band_buffer *bb,
         band_bins(nb, n, bands, i, &a, &b);
         if (b <= a)
             continue;
-        st = band_kurtosis(bb, X, a, b, &row[i], err);
+        double power;
+        st = band_kurtosis(bb, X, a, b, &row[i], &power, err);
+        if (r == 0)
+            kg->power = power; /* row 0's one band is the whole spectrum */
+        double share = kg->power > 0.0 ? power / kg->power : 0.0;
+        if (r > 0 && share < min_share)
+            row[i] = NAN; /* too little of the power to be evidence */
         /* Strictly larger: on a tie the wider (earlier) band wins. */
         if (st == DS_OK && isfinite(row[i]) &&
             (kg->best_row < 0 || row[i] > kg->best_kurtosis)) {
+            kg->best_power_share = share;
             kg->best_row = r;
             kg->best_index = i;
             kg->best_level = kg->level[r];
@@ -213,8 +222,8 @@ int ds_kurtogram_from_dft(ds_kurtogram *kg, ds_fft_work *w, const fftw_complex *
                           double fs, const ds_kurtogram_options *opt, ds_error *err)
 {
     memset(kg, 0, sizeof *kg);
-    int levels = opt && opt->levels > 0 ? opt->levels : 6;
-    double min_bw = opt ? opt->min_bandwidth_hz : 0.0;
+    ds_kurtogram_options o = opt ? *opt : (ds_kurtogram_options){0};
+    int levels = o.levels > 0 ? o.levels : 6;
     int st = check_input(n, fs, err);
     if (st)
         return st;
@@ -233,7 +242,7 @@ int ds_kurtogram_from_dft(ds_kurtogram *kg, ds_fft_work *w, const fftw_complex *
     band_buffer bb;
     st = buffer_init(&bb, w, n / 2 + 1, err);
     for (int r = 0; r < kg->rows && st == DS_OK; r++)
-        st = kurtogram_row(kg, &bb, X, n, r, min_bw, err);
+        st = kurtogram_row(kg, &bb, X, n, r, &o, err);
     if (st == DS_OK && kg->best_row < 0)
         st = ds_error_set(err, DS_ERR_NUMERIC, "kurtogram: the signal has no energy in any band");
     if (st)
@@ -278,7 +287,8 @@ int ds_band_kurtosis_from_dft(ds_fft_work *w, const fftw_complex *X, size_t n, d
                             lo_hz, hi_hz, fs / 2.0);
     band_buffer bb;
     st = buffer_init(&bb, w, (size_t)(b - a), err);
-    return st ? st : band_kurtosis(&bb, X, (size_t)a, (size_t)b, kurtosis, err);
+    double power;
+    return st ? st : band_kurtosis(&bb, X, (size_t)a, (size_t)b, kurtosis, &power, err);
 }
 
 int ds_band_kurtosis(const double *x, size_t n, double fs, double lo_hz, double hi_hz,
