@@ -1,6 +1,6 @@
 /* test_fft_equivalence.c — the shortcuts of src/signal/ (one shared DFT,
- * the Hann window applied in the frequency domain, power-of-two kurtogram
- * buffers, plans reused on other arrays) against direct long-double
+ * the Hann window applied in the frequency domain, the kurtogram's buffers
+ * of FFTW's fast lengths, plans reused on other arrays) against direct long-double
  * evaluations of the formulas of dentsim/signal.h: they must agree to
  * round-off (1e-12 of the largest value). */
 #include <math.h>
@@ -122,7 +122,7 @@ static void check_spectrum(int n, double fs)
 /* Band kurtosis of bins [a, b) by the header's definition, evaluated
  * directly: the complex envelope c(t) = sum_{j in [a,b), j != 0} X_j
  * e^{2 pi i (j - centre) t} of the mean-removed record, sampled at M
- * points, M = 2(b-a) + 1 (odd, unlike the library's power of two: any
+ * points, M = 2(b-a) + 1 (odd, unlike the library's fast lengths: any
  * M > 2(b-a-1) gives the exact time averages). */
 static double direct_band_kurtosis(const double *x, int n, int a, int b)
 {
@@ -176,12 +176,35 @@ static void check_kurtosis(int n, double fs)
         check_int(name, ds_band_kurtosis(x, (size_t)n, fs, bands[i][0], bands[i][1], &K, &err),
                   DS_OK);
         snprintf(name, sizeof name,
-                 "the kurtosis of %g-%g Hz (power-of-two buffer) equals the direct one "
+                 "the kurtosis of %g-%g Hz (fast-length buffer) equals the direct one "
                  "(odd buffer) to 1e-12",
                  bands[i][0], bands[i][1]);
         check_rel(name, K, direct_band_kurtosis(x, n, a, b), 1e-12);
     }
     free(x);
+}
+
+/* The kurtogram's buffer lengths: the smallest of 2^k (k <= 18), 5 2^k and
+ * 15 2^k (above 2^18) at or above the request, listed by hand. */
+static void check_fast_size(void)
+{
+    const size_t cases[][2] = {{1, 1},           {3, 4},           {5, 5},
+                               {6, 8},           {401, 512},       {1001, 1280},
+                               {160001, 163840}, {240001, 262144}, {262145, 327680},
+                               {327681, 491520}, {480001, 491520}, {524288, 655360},
+                               {655361, 983040}, {983041, 1310720}};
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        char name[120];
+        snprintf(name, sizeof name, "the fast FFT length for %zu is %zu", cases[i][0],
+                 cases[i][1]);
+        check_int(name, (long)ds_fft_fast_size(cases[i][0]), (long)cases[i][1]);
+    }
+    int ok = 1;
+    for (size_t n = 2; n < ((size_t)1 << 22); n = n * 9 / 8 + 1) {
+        size_t m = ds_fft_fast_size(n);
+        ok = ok && m >= n && (double)m <= 1.6 * (double)n;
+    }
+    check_true("every fast length is at least the request and at most 1.6 times it", ok);
 }
 
 /* A plan of the work set serves other arrays bit for bit as a fresh plan
@@ -224,6 +247,7 @@ int main(void)
     check_spectrum(1000, 6000.0); /* even: a Nyquist bin */
     check_spectrum(1009, 6000.0); /* prime and odd */
     check_kurtosis(1000, 6000.0);
+    check_fast_size();
     check_plan_reuse();
     return check_summary();
 }

@@ -3,6 +3,7 @@
 #include "signal/fft.h"
 
 #include <limits.h>
+#include <stdint.h>
 #include <string.h>
 
 #include "dentsim/alloc.h"
@@ -36,12 +37,19 @@ int ds_fft_check_length(size_t n, const char *what, ds_error *err)
     return DS_OK;
 }
 
-size_t ds_fft_pow2_size(size_t n)
+size_t ds_fft_fast_size(size_t n)
 {
-    size_t m = 1;
-    while (m < n)
-        m *= 2;
-    return m;
+    const size_t big = (size_t)1 << 18; /* above it FFTW's estimate plans 2^k badly */
+    size_t best = SIZE_MAX;
+    for (size_t p = 1; p <= SIZE_MAX / 16; p *= 2) {
+        size_t c[3] = {p <= big ? p : SIZE_MAX, 5 * p, 15 * p > big ? 15 * p : SIZE_MAX};
+        for (int i = 0; i < 3; i++)
+            if (c[i] >= n && c[i] < best)
+                best = c[i];
+        if (p >= n)
+            break;
+    }
+    return best;
 }
 
 void ds_fft_work_init(ds_fft_work *w)

@@ -37,8 +37,15 @@ void ds_fft_destroy(fftw_plan p);
  * DS_ERR_INPUT naming `what`. */
 int ds_fft_check_length(size_t n, const char *what, ds_error *err);
 
-/* Smallest power of two >= n (n >= 1): the lengths FFTW plans fastest. */
-size_t ds_fft_pow2_size(size_t n);
+/* The smallest FFT length >= n (n >= 1) among those FFTW runs fastest with
+ * FFTW_ESTIMATE plans, for callers free to choose a length >= n (the
+ * kurtogram's zero-padded bands): 2^k up to 2^18, 5 2^k, and 15 2^k above
+ * 2^18; consecutive ones differ by at most 1.6x.  Measured (callgrind,
+ * FFTW 3.3.10, out-of-place complex, instructions per point): 2^k 30-42 up
+ * to 2^18 but 121-123 for 2^19 and 2^20 (the estimate picks a generic
+ * buffered radix-512 step); 5 2^k 30-44 up to 655 360; 15 2^k 48-50 at
+ * 491 520 and 983 040 (60-61 below 2^18); 3 2^k 37-62; 9 2^k up to 142. */
+size_t ds_fft_fast_size(size_t n);
 
 /* ---- a caller's plans and scratch -------------------------------------- */
 

@@ -9,8 +9,10 @@
  * impulsiveness.  |c|^2 holds frequencies up to L-1 bins and |c|^4 up to
  * 2(L-1), so for m > 2(L-1) both sample means are the exact time averages of
  * the band-limited envelope: K does not depend on m beyond round-off, and m
- * is the power of two >= 2L-1: FFTW's cheapest lengths to plan and run, and
- * rows of 3 2^k and 2^(k+2) bands share one (6 plans for 10 rows).
+ * is the smallest of FFTW's fast lengths >= 2L-1 (ds_fft_fast_size: powers
+ * of two, 5 2^k, 15 2^k; for n = 480 000 the ten rows of a 48 kHz window
+ * transform 5.1 M points, not the 6.3 M of powers of two, and none at 2^19,
+ * which FFTW runs at 3x the cost per point of 2^18).
  *
  * The record's mean is removed by leaving out bin 0, which is zero in the
  * DFT of x - mean (every other bin is the same as in the DFT of x). */
@@ -24,7 +26,7 @@
 /* The buffer length for bands of at most L bins (see the file comment). */
 static size_t band_length(size_t L)
 {
-    return ds_fft_pow2_size(L < 2 ? 2 : 2 * L - 1);
+    return ds_fft_fast_size(L < 2 ? 2 : 2 * L - 1);
 }
 
 /* The FFT buffers of the bands, the scratch of the caller's work set:
@@ -86,6 +88,29 @@ static void buffer_load(band_buffer *bb, const fftw_complex *X, size_t a, size_t
     bb->hi = hi;
 }
 
+/* s2 = sum e_k, s4 = sum e_k^2 over e_k = |c_k|^2, k < m: the sums run in
+ * two lanes (even and odd k) added at the end, which the compiler can keep
+ * in one vector register (a different order of the additions, so round-off
+ * apart the same sums; half the instructions of the one-lane loop). */
+static void envelope_moments(const fftw_complex *c, size_t m, double *s2, double *s4)
+{
+    double a2[2] = {0.0, 0.0}, a4[2] = {0.0, 0.0};
+    size_t k = 0;
+    for (; k + 2 <= m; k += 2)
+        for (size_t j = 0; j < 2; j++) {
+            double e = c[k + j][0] * c[k + j][0] + c[k + j][1] * c[k + j][1];
+            a2[j] += e;
+            a4[j] += e * e;
+        }
+    for (; k < m; k++) {
+        double e = c[k][0] * c[k][0] + c[k][1] * c[k][1];
+        a2[0] += e;
+        a4[0] += e * e;
+    }
+    *s2 = a2[0] + a2[1];
+    *s4 = a4[0] + a4[1];
+}
+
 /* Spectral kurtosis of bins [a, b) of the DFT X (2(b-a)-1 <= bb->m). */
 static int band_kurtosis(band_buffer *bb, const fftw_complex *X, size_t a, size_t b, double *K,
                          double *power, ds_error *err)
@@ -95,13 +120,8 @@ static int band_kurtosis(band_buffer *bb, const fftw_complex *X, size_t a, size_
     int st = ds_fft_c2c(bb->w, m, FFTW_BACKWARD, bb->w->a, bb->w->b, err);
     if (st)
         return st;
-    const fftw_complex *c = bb->w->b;
-    double s2 = 0.0, s4 = 0.0;
-    for (size_t k = 0; k < m; k++) {
-        double e = c[k][0] * c[k][0] + c[k][1] * c[k][1];
-        s2 += e;
-        s4 += e * e;
-    }
+    double s2, s4;
+    envelope_moments(bb->w->b, m, &s2, &s4);
     *power = s2 / (double)m; /* Parseval: the sum of |X|^2 over the band */
     if (!(s2 > 0.0)) {
         *K = NAN;
