@@ -12,7 +12,8 @@
  * is the smallest of FFTW's fast lengths >= 2L-1 (ds_fft_fast_size: powers
  * of two, 5 2^k, 15 2^k; for n = 480 000 the ten rows of a 48 kHz window
  * transform 5.1 M points, not the 6.3 M of powers of two, and none at 2^19,
- * which FFTW runs at 3x the cost per point of 2^18).
+ * which FFTW runs at 3x the cost per point of 2^18), or the record's own
+ * length when that is enough (see band_length).
  *
  * The record's mean is removed by leaving out bin 0, which is zero in the
  * DFT of x - mean (every other bin is the same as in the DFT of x). */
@@ -23,10 +24,27 @@
 #include <string.h>
 #include "dentsim/alloc.h"
 
-/* The buffer length for bands of at most L bins (see the file comment). */
-static size_t band_length(size_t L)
+/* Whether n has no prime factor above 7 (FFTW's codelets cover 2 to 7). */
+static bool smooth7(size_t n)
 {
-    return ds_fft_fast_size(L < 2 ? 2 : 2 * L - 1);
+    static const size_t p[] = {2, 3, 5, 7};
+    for (int i = 0; i < 4 && n > 1; i++)
+        while (n % p[i] == 0)
+            n /= p[i];
+    return n <= 1;
+}
+
+/* The transform length for bands of at most L bins of a record of n
+ * samples (see the file comment): the record's own length when it is long
+ * enough, 7-smooth and no longer than the fast length (its plan shares the
+ * twiddles of the record's DFT in the caller's work set, 1.9 M instructions
+ * at 480 000 against 21 M for a plan of 491 520: planning a length costs
+ * about as much as one transform of it), else the fast length.
+ * Non-decreasing in L. */
+static size_t band_length(size_t L, size_t n)
+{
+    size_t need = L < 2 ? 2 : 2 * L - 1, fast = ds_fft_fast_size(need);
+    return need <= n && n <= fast && smooth7(n) ? n : fast;
 }
 
 /* The FFT buffers of the bands, the scratch of the caller's work set:
@@ -41,25 +59,26 @@ typedef struct band_buffer {
     size_t cap;     /* in[0, cap) is zero outside the band */
     size_t m;       /* transform length in use, <= cap */
     size_t lo, hi;  /* extent of the band held, bins */
+    size_t n;       /* record length, samples */
 } band_buffer;
 
-/* Buffers for bands of up to L bins. */
-static int buffer_init(band_buffer *bb, ds_fft_work *w, size_t L, ds_error *err)
+/* Buffers for bands of up to L bins of a record of n samples. */
+static int buffer_init(band_buffer *bb, ds_fft_work *w, size_t L, size_t n, ds_error *err)
 {
-    size_t cap = band_length(L);
+    size_t cap = band_length(L, n);
     int st = ds_fft_work_reserve(w, cap, err);
     if (st)
         return st;
     memset(w->a, 0, cap * sizeof *w->a);
-    *bb = (band_buffer){w, cap, cap, 0, 0};
+    *bb = (band_buffer){w, cap, cap, 0, 0, n};
     return DS_OK;
 }
 
-/* Switch to transforms of length band_length(L) <= cap: the band held is
- * cleared, the buffer is all zero. */
+/* Switch to transforms of length band_length(L, n) <= cap: the band held
+ * is cleared, the buffer is all zero. */
 static void buffer_use(band_buffer *bb, size_t L)
 {
-    size_t m = band_length(L);
+    size_t m = band_length(L, bb->n);
     if (m == bb->m)
         return;
     fftw_complex *in = bb->w->a;
@@ -69,7 +88,7 @@ static void buffer_use(band_buffer *bb, size_t L)
     bb->lo = bb->hi = 0;
 }
 
-/* Load bins [a, b) of X (b - a <= m) with bin 0 as 0: the mean removed. */
+/* Load bins [a, b) of X (0 < a < b, b - a <= m). */
 static void buffer_load(band_buffer *bb, const fftw_complex *X, size_t a, size_t b)
 {
     size_t m = bb->m, centre = a + (b - a) / 2, lo = centre - a, hi = b - centre;
@@ -80,10 +99,6 @@ static void buffer_load(band_buffer *bb, const fftw_complex *X, size_t a, size_t
         memset(in + (m - bb->lo), 0, (bb->lo - lo) * sizeof *in);
     memcpy(in, X + centre, hi * sizeof *in);           /* bins centre .. b-1 */
     memcpy(in + (m - lo), X + a, lo * sizeof *in);     /* bins a .. centre-1 */
-    if (a == 0) {                                      /* bin 0 sits at m - lo */
-        size_t dc = lo > 0 ? m - lo : 0;
-        in[dc][0] = in[dc][1] = 0.0;
-    }
     bb->lo = lo;
     bb->hi = hi;
 }
@@ -111,10 +126,23 @@ static void envelope_moments(const fftw_complex *c, size_t m, double *s2, double
     *s4 = a4[0] + a4[1];
 }
 
-/* Spectral kurtosis of bins [a, b) of the DFT X (2(b-a)-1 <= bb->m). */
+/* The first bin of a band that starts at bin a: bin 0, the mean, is left
+ * out (it is zero in the DFT of x - mean), so a band from 0 holds one bin
+ * fewer and the whole half spectrum of n samples needs 2(n/2) - 1 <= n
+ * points, the record's own length. */
+static size_t first_bin(size_t a) { return a == 0 ? 1 : a; }
+
+/* Spectral kurtosis of bins [a, b) of the DFT X (2(b - first_bin(a)) - 1 <=
+ * bb->m); NaN for a band of no energy. */
 static int band_kurtosis(band_buffer *bb, const fftw_complex *X, size_t a, size_t b, double *K,
                          double *power, ds_error *err)
 {
+    a = first_bin(a);
+    if (b <= a) {
+        *K = NAN;
+        *power = 0.0;
+        return DS_OK;
+    }
     buffer_load(bb, X, a, b);
     size_t m = bb->m;
     int st = ds_fft_c2c(bb->w, m, FFTW_BACKWARD, bb->w->a, bb->w->b, err);
@@ -146,7 +174,7 @@ static void band_bins(size_t nb, size_t n, int bands, int i, size_t *a, size_t *
 
 size_t ds_kurtogram_work_length(size_t n)
 {
-    return band_length(n / 2 + 1); /* row 0: the whole half spectrum */
+    return band_length(n / 2, n); /* row 0: the half spectrum from bin 1 */
 }
 
 static int check_input(size_t n, double fs, ds_error *err)
@@ -184,6 +212,7 @@ static int kurtogram_row(ds_kurtogram *kg, band_buffer *bb, const fftw_complex *
     for (int i = 0; i < bands; i++) {
         size_t a, b;
         band_bins(nb, n, bands, i, &a, &b);
+        a = first_bin(a);
         if (b > a && b - a > widest)
             widest = b - a;
     }
@@ -260,7 +289,7 @@ int ds_kurtogram_from_dft(ds_kurtogram *kg, ds_fft_work *w, const fftw_complex *
     kg->best_row = -1;
     /* Row 0's single band, the whole half spectrum, is the widest. */
     band_buffer bb;
-    st = buffer_init(&bb, w, n / 2 + 1, err);
+    st = buffer_init(&bb, w, n / 2, n, err);
     for (int r = 0; r < kg->rows && st == DS_OK; r++)
         st = kurtogram_row(kg, &bb, X, n, r, &o, err);
     if (st == DS_OK && kg->best_row < 0)
@@ -306,7 +335,7 @@ int ds_band_kurtosis_from_dft(ds_fft_work *w, const fftw_complex *X, size_t n, d
                             "band %g:%g Hz holds no frequency bin (0 <= lo < hi <= %g Hz)",
                             lo_hz, hi_hz, fs / 2.0);
     band_buffer bb;
-    st = buffer_init(&bb, w, (size_t)(b - a), err);
+    st = buffer_init(&bb, w, (size_t)(b - a), n, err);
     double power;
     return st ? st : band_kurtosis(&bb, X, (size_t)a, (size_t)b, kurtosis, &power, err);
 }
