@@ -162,9 +162,11 @@ static void check_kurtosis(int n, double fs)
     double *x = malloc((size_t)n * sizeof *x);
     record(x, n, fs);
     double df = fs / n;
-    /* 1500-2700 Hz holds the bursts; 0-fs/2 holds everything, DC included. */
-    const double bands[][2] = {{1500.0, 2700.0}, {0.0, fs / 2.0}};
-    for (int i = 0; i < 2; i++) {
+    /* 1500-2700 Hz holds the bursts; 0-fs/2 holds everything, DC included.
+     * At n = 1000, 6 kHz their buffers are 512 points (a power of two),
+     * 640 (5 2^7: 600-2400 Hz, 301 bins) and the record's own 1000. */
+    const double bands[][2] = {{1500.0, 2700.0}, {600.0, 2400.0}, {0.0, fs / 2.0}};
+    for (int i = 0; i < 3; i++) {
         int a = (int)ceil(bands[i][0] / df), b = (int)floor(bands[i][1] / df) + 1;
         if (b > n / 2 + 1)
             b = n / 2 + 1;
@@ -189,7 +191,7 @@ static void check_kurtosis(int n, double fs)
 static void check_fast_size(void)
 {
     const size_t cases[][2] = {{1, 1},           {3, 4},           {5, 5},
-                               {6, 8},           {401, 512},       {1001, 1280},
+                               {6, 8},           {401, 512},       {1025, 1280},
                                {160001, 163840}, {240001, 262144}, {262145, 327680},
                                {327681, 491520}, {480001, 491520}, {524288, 655360},
                                {655361, 983040}, {983041, 1310720}};
