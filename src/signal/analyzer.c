@@ -141,7 +141,7 @@ static int stream_buffers(ds_analyzer *z, ds_error *err)
     if (st)
         return ds_error_prefix(err, "analysis segment of %zu samples", L);
     z->seg = ds_malloc(L * sizeof *z->seg);
-    z->X = ds_alloc_should_fail() ? NULL : fftw_alloc_complex(L);
+    z->X = ds_fft_alloc(L);
     if (!z->seg || !z->X)
         return ds_error_set(err, DS_ERR_NOMEM, "analysis: segments of %zu samples: out of "
                             "memory", L);

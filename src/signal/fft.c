@@ -1,16 +1,47 @@
 /* fft.c — FFTW plans behind one mutex, and a caller's set of plans (see
  * fft.h). */
+#define _DEFAULT_SOURCE /* madvise, MADV_HUGEPAGE */
 #include "signal/fft.h"
 
 #include <limits.h>
 #include <stdint.h>
 #include <string.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 #include "dentsim/alloc.h"
 #include "dentsim/fftwlock.h"
 
-/* fftw_alloc_complex through the allocation hook (dentsim/alloc.h). */
-static fftw_complex *ds_fft_alloc(size_t n) { return ds_alloc_should_fail() ? NULL : fftw_alloc_complex(n); }
+/* Buffers from this size on are offered transparent huge pages. */
+#define DS_FFT_HUGE_BYTES ((size_t)2 << 20)
+
+/* Advise the whole pages of [p, p + bytes) for transparent huge pages when
+ * bytes >= DS_FFT_HUGE_BYTES, before their first touch: a hint (the kernel
+ * may ignore it; contents and sizes do not change); a no-op without
+ * MADV_HUGEPAGE. */
+static void advise_huge(void *p, size_t bytes)
+{
+#ifdef MADV_HUGEPAGE
+    long page = sysconf(_SC_PAGESIZE);
+    if (bytes < DS_FFT_HUGE_BYTES || page <= 0)
+        return;
+    uintptr_t pg = (uintptr_t)page, lo = ((uintptr_t)p + pg - 1) / pg * pg;
+    uintptr_t hi = ((uintptr_t)p + bytes) / pg * pg;
+    if (hi > lo)
+        (void)madvise((void *)lo, (size_t)(hi - lo), MADV_HUGEPAGE);
+#else
+    (void)p;
+    (void)bytes;
+#endif
+}
+
+fftw_complex *ds_fft_alloc(size_t n)
+{
+    fftw_complex *p = ds_alloc_should_fail() ? NULL : fftw_alloc_complex(n);
+    if (p)
+        advise_huge(p, n * sizeof *p);
+    return p;
+}
 
 fftw_plan ds_fft_plan_c2c(size_t n, fftw_complex *in, fftw_complex *out, int sign)
 {
