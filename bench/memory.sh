@@ -14,7 +14,7 @@
 #
 #   DENTSIM=build/dentsim DURATIONS="1 10 100 1000" REPEAT=3 bench/memory.sh
 # The 1000 s run writes a 3.3 GB signal.csv into the work directory (removed
-# at the end) and takes about 90 s of CPU.
+# at the end) and takes about 40 s of CPU.
 set -u
 HERE=$(cd "$(dirname "$0")" && pwd)
 DENTSIM=${DENTSIM:-$HERE/../build/dentsim}
