@@ -31,8 +31,8 @@
  * (madvise MADV_HUGEPAGE, where the kernel has it): the analysis's large
  * buffers are touched once, fresh, and each 4 KiB page of them was a page
  * fault (the 10 s kurtogram window's 23 MB, 5 600 faults; advised, a 10 s
- * run takes about 7 000 minor faults instead of 11 900, and 15 % less CPU:
- * bench/README.md).  Free with fftw_free; NULL when out of memory. */
+ * run takes about 7 000 minor faults instead of 11 900: bench/README.md).
+ * Free with fftw_free; NULL when out of memory. */
 fftw_complex *ds_fft_alloc(size_t n);
 
 /* Complex plan of length n, sign FFTW_FORWARD or FFTW_BACKWARD
