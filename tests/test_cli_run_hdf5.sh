@@ -3,7 +3,8 @@
 # with h5py (an independent HDF5 reader) holds every column of signal.csv,
 # value for value to the CSV's 9 significant digits, in chunked, shuffled,
 # deflated datasets with their units; forces equal forces.csv; the resolved
-# configuration and the summary are attributes equal to summary.json's; with
+# configuration and the summary are attributes equal to summary.json's (the
+# summary's to its printed digits; summary_json is its text); with
 # hdf5 alone no CSV of the signal is written; a bad format word is refused.
 . "$DS_SOURCE_DIR/tests/lib.sh"
 T=$(mktemp -d)
@@ -48,11 +49,15 @@ assert n >= 40, n
 assert cf["operation.speed_rad_per_s.units"] == "rad/s" and cf["dent.diameter_m.units"] == "m"
 assert cf["dent.diameter_m"] == s["config"]["dents"][0]["diameter_m"]
 assert cf["bearing.balls.units"] == "1" and cf["output.format"] == "both"
+# /summary holds the run's doubles exactly; summary.json prints them to 15
+# significant digits where cJSON finds that within about an ulp, else 17
 sm = f["summary"].attrs
 for k, v in s["stats"]["ax"].items():
     if isinstance(v, (int, float)):
-        assert sm["stats.ax." + k] == v, k
-assert json.loads(f.attrs["summary_json"])["frequencies"] == s["frequencies"]
+        assert abs(sm["stats.ax." + k] - v) <= 4.5e-16 * abs(v), (k, sm["stats.ax." + k], v)
+assert sm["stats.ax.rms"] > 0 and sm["integrator.steps"] == s["integrator"]["steps"]
+# the summary is built once: summary_json is summary.json's text, byte for byte
+assert f.attrs["summary_json"] == open(d + "/summary.json").read(), "summary_json"
 PY
 "$DENTSIM" run -o "$T/h" --set simulation.duration=0.1s --set output.plots=off \
   --set output.format=hdf5 >/dev/null 2>&1 && ok "a run with output.format = hdf5 runs" || fail "hdf5 run failed"

@@ -359,22 +359,6 @@ static void run_error_names_target(ds_error *err, const char *work, const char *
     err->message[n] = '\0';
 }
 
-/* signal.h5's attributes hold the summary as it stands once every output
- * but summary.json is written (its wall_seconds then). */
-static int run_finish_h5(ds_run_sink *s, const ds_config *cfg, ds_run_result *res, double t0,
-                         ds_error *err)
-{
-    res->wall_seconds = run_clock() - t0;
-    char *text = ds_run_summary_text(cfg, res, s->have_analysis ? &s->analysis : NULL);
-    if (!text) {
-        ds_run_h5_abort(&s->h5);
-        return ds_error_set(err, DS_ERR_NOMEM, "out of memory for the summary");
-    }
-    int st = ds_run_h5_finish(&s->h5, s->model, cfg, text, err);
-    free(text);
-    return st;
-}
-
 int ds_run_case(const ds_config *cfg, const ds_run_options *o, ds_run_result *res, ds_error *err)
 {
     double t0 = run_clock();
@@ -427,12 +411,18 @@ int ds_run_case(const ds_config *cfg, const ds_run_options *o, ds_run_result *re
         st = run_commit(&sink, err);
     if (st == DS_OK && o->outdir)
         st = ds_run_products_write(&sink, o->outdir, cfg, res, err);
-    if (st == DS_OK && sink.h5.file)
-        st = run_finish_h5(&sink, cfg, res, t0, err);
+    /* The summary is built once, for summary.json, signal.h5's attributes
+     * and summary_text alike: its wall_seconds covers every output but
+     * signal.h5's attributes and close and summary.json itself. */
+    ds_run_summary sum = {0};
     if (st == DS_OK && o->outdir) {
         res->wall_seconds = run_clock() - t0;
-        st = ds_run_write_summary(&sink.summary, o->outdir, cfg, res,
-                                  sink.have_analysis ? &sink.analysis : NULL, err);
+        st = ds_run_summary_make(&sum, cfg, res, sink.have_analysis ? &sink.analysis : NULL, err);
+    }
+    if (st == DS_OK && sink.h5.file)
+        st = ds_run_h5_finish(&sink.h5, sink.model, cfg, &sum, err);
+    if (st == DS_OK && o->outdir) {
+        st = ds_run_write_summary(&sink.summary, o->outdir, sum.text, err);
         if (st == DS_OK)
             st = ds_outfile_commit(&sink.summary, err);
         if (st == DS_OK)
@@ -446,9 +436,13 @@ int ds_run_case(const ds_config *cfg, const ds_run_options *o, ds_run_result *re
         }
     }
     res->wall_seconds = run_clock() - t0;
-    if (st == DS_OK && o->summary_text &&
-        !(*o->summary_text = ds_run_summary_text(cfg, res, sink.have_analysis ? &sink.analysis : NULL)))
-        st = ds_error_set(err, DS_ERR_NOMEM, "out of memory for the summary");
+    if (st == DS_OK && o->summary_text && !sum.text)
+        st = ds_run_summary_make(&sum, cfg, res, sink.have_analysis ? &sink.analysis : NULL, err);
+    if (st == DS_OK && o->summary_text) {
+        *o->summary_text = sum.text; /* handed over */
+        sum.text = NULL;
+    }
+    ds_run_summary_free(&sum);
     ds_run_products_free(&sink);
     ds_decim_free(&sink.decim);
     ds_noise_free(&sink.noise);

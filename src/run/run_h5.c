@@ -15,7 +15,8 @@
  *                       numbers as arrays (the rest: summary_json)
  *   / attributes        format = "dentsim signal 1", dentsim_version,
  *                       sample_rate (Hz, with sample_rate.units),
- *                       config_json and summary_json (the JSON texts)
+ *                       config_json and summary_json (the JSON texts;
+ *                       summary_json is summary.json's text byte for byte)
  * The columns are streamed: gathered DS_RUN_H5_BLOCK samples at a time and
  * appended to row sets grown a chunk at a time, so the file costs constant
  * memory whatever the record's length. */
@@ -202,12 +203,9 @@ static int h5_config_section(ds_h5file *f, const char *prefix, const cJSON *sec,
     return st;
 }
 
-static int h5_config(ds_h5file *f, const char *json, ds_error *err)
+/* /config from the summary's "config" object (the configuration's JSON). */
+static int h5_config(ds_h5file *f, const cJSON *root, ds_error *err)
 {
-    cJSON *root = cJSON_Parse(json);
-    if (!root)
-        return ds_error_set(err, DS_ERR_NOMEM, "out of memory for the configuration of %s",
-                            ds_h5_path(f));
     int st = ds_h5_group(f, "config", err);
     for (const cJSON *s = root->child; s && !st; s = s->next) {
         if (!strcmp(s->string, "dents")) {
@@ -223,42 +221,25 @@ static int h5_config(ds_h5file *f, const char *json, ds_error *err)
             st = ds_h5_attr_string(f, "config", s->string, s->valuestring, err);
         }
     }
-    cJSON_Delete(root);
-    return st;
-}
-
-static int h5_summary(ds_h5file *f, const char *json, ds_error *err)
-{
-    cJSON *root = cJSON_Parse(json);
-    if (!root)
-        return ds_error_set(err, DS_ERR_NOMEM, "out of memory for the summary of %s",
-                            ds_h5_path(f));
-    int st = ds_h5_group(f, "summary", err);
-    if (!st)
-        st = h5_json_attrs(f, "summary", "", root, "config", 3, err);
-    cJSON_Delete(root);
     return st;
 }
 
 int ds_run_h5_finish(ds_run_h5 *h, const ds_model *m, const ds_config *cfg,
-                     const char *summary_json, ds_error *err)
+                     const ds_run_summary *sum, ds_error *err)
 {
     if (!h->file)
         return DS_OK;
     int st = h5_close_columns(h, ds_model_get_type(m), err);
-    char *cj = st ? NULL : ds_config_to_json(cfg);
-    if (!st && !cj)
-        st = ds_error_set(err, DS_ERR_NOMEM, "out of memory for the configuration");
     ds_h5file *f = h->file;
     if (!st) st = ds_h5_attr_string(f, "/", "format", "dentsim signal 1", err);
     if (!st) st = ds_h5_attr_string(f, "/", "dentsim_version", DENTSIM_VERSION, err);
     if (!st) st = ds_h5_attr_double(f, "/", "sample_rate", cfg->simulation.sample_rate, err);
     if (!st) st = ds_h5_attr_string(f, "/", "sample_rate.units", "Hz", err);
-    if (!st) st = ds_h5_attr_string(f, "/", "config_json", cj, err);
-    if (!st) st = h5_config(f, cj, err);
-    if (!st && summary_json) st = ds_h5_attr_string(f, "/", "summary_json", summary_json, err);
-    if (!st && summary_json) st = h5_summary(f, summary_json, err);
-    free(cj);
+    if (!st) st = ds_h5_attr_string(f, "/", "config_json", sum->config_json, err);
+    if (!st) st = ds_h5_attr_string(f, "/", "summary_json", sum->text, err);
+    if (!st) st = h5_config(f, cJSON_GetObjectItemCaseSensitive(sum->root, "config"), err);
+    if (!st) st = ds_h5_group(f, "summary", err);
+    if (!st) st = h5_json_attrs(f, "summary", "", sum->root, "config", 3, err);
     if (st) {
         ds_run_h5_abort(h);
         return st;

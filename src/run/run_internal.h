@@ -131,10 +131,11 @@ int ds_run_h5_open(ds_run_h5 *h, const char *dir, const ds_model *m, int balls, 
 /* Append output sample (t s, out[] column units) / one row of ball forces (N). */
 int ds_run_h5_sample(ds_run_h5 *h, double t, const double *out, ds_error *err);
 int ds_run_h5_forces(ds_run_h5 *h, const double *qb, ds_error *err);
-/* Close the columns, write units, the configuration and the summary
- * (summary.json's text, may be NULL) as attributes, rename into place. */
+struct ds_run_summary;
+/* Close the columns, write units, the configuration and the summary (the
+ * run's, built once: its tree and texts) as attributes, rename into place. */
 int ds_run_h5_finish(ds_run_h5 *h, const ds_model *m, const ds_config *cfg,
-                     const char *summary_json, ds_error *err);
+                     const struct ds_run_summary *sum, ds_error *err);
 /* Remove the unfinished file; a no-op on an all-zero h. */
 void ds_run_h5_abort(ds_run_h5 *h);
 
@@ -204,12 +205,23 @@ int ds_run_products_write(const ds_run_sink *s, const char *dir, const ds_config
 void ds_run_products_free(ds_run_sink *s);
 
 
-/* summary.json's text (see run.h); NULL if out of memory; caller frees. */
-char *ds_run_summary_text(const ds_config *cfg, const ds_run_result *res, const ds_analysis *a);
-/* summary.json (see run.h) into the temporary file f, left open: the caller
- * commits it after every other output. */
-int ds_run_write_summary(ds_outfile *f, const char *dir, const ds_config *cfg,
-                         const ds_run_result *res, const ds_analysis *a, ds_error *err);
+/* summary.json of a run (see run.h), built once: its tree, whose "config"
+ * object is the configuration's JSON (config_json's text parsed), and the
+ * text printed from it.  All owned; all NULL after ds_run_summary_free. */
+typedef struct ds_run_summary {
+    struct cJSON *root;  /* the summary's tree */
+    char *config_json;   /* ds_config_to_json's text */
+    char *text;          /* the tree printed: summary.json's bytes */
+} ds_run_summary;
+
+/* Build s from the run's configuration, result and analysis (a may be
+ * NULL); res->wall_seconds is taken as it stands. */
+int ds_run_summary_make(ds_run_summary *s, const ds_config *cfg, const ds_run_result *res,
+                        const ds_analysis *a, ds_error *err);
+void ds_run_summary_free(ds_run_summary *s);
+/* DIR/summary.json holding text, into the temporary file f, left open: the
+ * caller commits it after every other output. */
+int ds_run_write_summary(ds_outfile *f, const char *dir, const char *text, ds_error *err);
 
 /* The run directory, all new or all old (run_dir.c): begin checks the
  * target (a directory holding only a run's files, replaced only with

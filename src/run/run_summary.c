@@ -1,4 +1,8 @@
-/* run_summary.c — summary.json of a run. */
+/* run_summary.c — summary.json of a run, built once (ds_run_summary_make):
+ * the same text goes to summary.json, to signal.h5's summary_json and to
+ * ds_run_options.summary_text, and signal.h5's attributes are read from the
+ * same tree (a second build and two parses cost about 9 M instructions, a
+ * sixth of what signal.h5 cost: bench/README.md, output costs). */
 #include <cjson/cJSON.h>
 #include <errno.h>
 #include <stdio.h>
@@ -11,13 +15,14 @@
 #include "dentsim/params.h"
 #include "run_internal.h"
 
-static cJSON *summary_build(const ds_config *cfg, const ds_run_result *res,
+/* The tree of summary.json; cj is the configuration's JSON text. */
+static cJSON *summary_build(const char *cj, const ds_config *cfg, const ds_run_result *res,
                             const ds_analysis *a)
 {
     cJSON *root = cJSON_CreateObject();
-    char *cj = ds_config_to_json(cfg);
-    cJSON_AddItemToObject(root, "config", cj ? cJSON_Parse(cj) : cJSON_CreateNull());
-    free(cj);
+    if (!root)
+        return NULL;
+    cJSON_AddItemToObject(root, "config", cJSON_Parse(cj));
     /* every number's key names its unit (dentsim/names.h); a channel's
      * statistics carry theirs as "units" */
     cJSON_AddNumberToObject(root, "stiffness_N_per_m1p5", res->stiffness);
@@ -73,20 +78,30 @@ static cJSON *summary_build(const ds_config *cfg, const ds_run_result *res,
     return root;
 }
 
-char *ds_run_summary_text(const ds_config *cfg, const ds_run_result *res, const ds_analysis *a)
+int ds_run_summary_make(ds_run_summary *s, const ds_config *cfg, const ds_run_result *res,
+                        const ds_analysis *a, ds_error *err)
 {
-    cJSON *root = summary_build(cfg, res, a);
-    char *text = root ? cJSON_Print(root) : NULL;
-    cJSON_Delete(root);
-    return text;
+    memset(s, 0, sizeof *s);
+    s->config_json = ds_config_to_json(cfg);
+    s->root = s->config_json ? summary_build(s->config_json, cfg, res, a) : NULL;
+    s->text = s->root ? cJSON_Print(s->root) : NULL;
+    if (!s->text || !cJSON_IsObject(cJSON_GetObjectItemCaseSensitive(s->root, "config"))) {
+        ds_run_summary_free(s);
+        return ds_error_set(err, DS_ERR_NOMEM, "out of memory for summary.json");
+    }
+    return DS_OK;
 }
 
-int ds_run_write_summary(ds_outfile *f, const char *dir, const ds_config *cfg,
-                         const ds_run_result *res, const ds_analysis *a, ds_error *err)
+void ds_run_summary_free(ds_run_summary *s)
 {
-    char *text = ds_run_summary_text(cfg, res, a);
-    if (!text)
-        return ds_error_set(err, DS_ERR_NOMEM, "out of memory for summary.json");
+    cJSON_Delete(s->root);
+    free(s->config_json);
+    free(s->text);
+    memset(s, 0, sizeof *s);
+}
+
+int ds_run_write_summary(ds_outfile *f, const char *dir, const char *text, ds_error *err)
+{
     char path[1100];
     snprintf(path, sizeof path, "%s/summary.json", dir);
     int st = ds_outfile_open(f, path, err);
@@ -95,6 +110,5 @@ int ds_run_write_summary(ds_outfile *f, const char *dir, const ds_config *cfg,
         ds_outfile_abort(f);
         st = ds_error_set(err, DS_ERR_IO, "cannot write %s: %s", path, strerror(e));
     }
-    free(text);
     return st;
 }
