@@ -266,7 +266,7 @@ static int write_plots(const char *dir, const ds_recording *rec, const ds_analys
         f[j] = (double)j * sp->df;
     bool g = !strcmp(rec->units, "g");
     int st = ds_plot_spectrum(dir, "spectrum", f, sp->amplitude, sp->n_bins, 0.0, 1,
-                              g ? "amplitude (g)" : NULL, err);
+                              g ? "amplitude (g)" : NULL, DS_PLOT_PNG | DS_PLOT_SVG, err);
     for (size_t j = 0; j < en->n_bins; j++)
         f[j] = (double)j * en->df;
     const ds_frequencies *q = &an->freqs;
@@ -290,7 +290,7 @@ static int write_plots(const char *dir, const ds_recording *rec, const ds_analys
     double fmax = fmin(an->band_hi_hz - an->band_lo_hz, 4.0 * q->bpfi_hz);
     if (!st)
         st = ds_plot_envelope(dir, "envelope", f, en->amplitude, en->n_bins, fmax, marks, nmarks, g ? "squared envelope (g²)" : NULL,
-                              err);
+                              DS_PLOT_PNG | DS_PLOT_SVG, err);
     free(f);
     return st;
 }

@@ -782,8 +782,10 @@ w()
 # ---------------------------------------------------------------- notes
 w("## Notes and limits")
 w()
-w("- The figures are the program's PNG plots, copied unchanged; the SVG versions are "
-  "written by the same commands (not kept here, to keep the repository small).")
+w("- The figures are the program's PNG plots, copied unchanged; SVG versions are written "
+  "by the same commands (`dentsim run` with `--set output.plot_format=svg` or `both`; "
+  "`dentsim profile` and the sweep's trend plots always), not kept here, to keep the "
+  "repository small.")
 w("- Sweep cases are 0.25 s records (about 27 outer-race dent passages, but only about 7 "
   "loaded passages of an inner-race dent); their envelope-spectrum resolution is 4 Hz.")
 w("- The metrics are those of the shaft acceleration a_x of the 2-DOF model, with no "

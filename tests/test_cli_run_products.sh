@@ -1,6 +1,7 @@
 #!/bin/bash
 # test_cli_run_products.sh — the products of `dentsim run` for the default
-# case: plot files of the stated size, signal.mat equal to signal.csv sample
+# case: plot files of the stated size (PNG by default; output.plot_format =
+# svg or both, and a bad word refused), signal.mat equal to signal.csv sample
 # for sample (to the CSV's 9 digits), spectra with the BPFO family on top.
 . "$DS_SOURCE_DIR/tests/lib.sh"
 T=$(mktemp -d)
@@ -14,8 +15,22 @@ for p in waveform spectrum envelope force; do
   if [ -s "$f" ] && "$PYTHON" -c "import struct,sys; d=open(sys.argv[1],'rb').read(24); w,h=struct.unpack('>II',d[16:24]); sys.exit(0 if d[:8]==b'\x89PNG\r\n\x1a\n' and (w,h)==(1200,800) else 1)" "$f"; then
     ok "$p.png is a 1200x800 PNG"
   else fail "$p.png missing or of the wrong size"; fi
-  grep -q 'width="1200px"' "$T/r/$p.svg" 2>/dev/null && ok "$p.svg is 1200 px wide" || fail "$p.svg"
+  [ ! -e "$T/r/$p.svg" ] && ok "$p.svg is not written by default (output.plot_format = png)" || fail "$p.svg written by default"
 done
+# output.plot_format = svg: the SVGs alone; both: each figure twice
+for pf in svg both; do
+  "$DENTSIM" run -o "$T/$pf" --set "simulation.duration=0.1 s" --set output.plot_format=$pf >/dev/null 2>&1 \
+    && ok "a run with output.plot_format = $pf runs" || fail "run with output.plot_format = $pf failed"
+  for p in waveform spectrum envelope force; do
+    grep -q 'width="1200px"' "$T/$pf/$p.svg" 2>/dev/null && ok "$pf: $p.svg is 1200 px wide" || fail "$pf: $p.svg"
+    if [ "$pf" = both ]; then [ -s "$T/$pf/$p.png" ] && ok "both: $p.png written too" || fail "both: no $p.png"
+    else [ ! -e "$T/$pf/$p.png" ] && ok "svg: no $p.png" || fail "svg: $p.png written"; fi
+  done
+done
+expect_fail "output.plot_format = pdf is refused, naming the key and its choices" 2 \
+  "output.plot_format = 'pdf' is not accepted: use png, svg or both" -- \
+  run -o "$T/pdf" --set output.plot_format=pdf
+[ ! -e "$T/pdf" ] && ok "a refused plot format writes nothing" || fail "$T/pdf was created"
 "$PYTHON" - "$T/r" <<'PY' && ok "signal.mat (scipy loadmat) equals signal.csv sample for sample, fs and params present" || fail "signal.mat differs from signal.csv"
 import sys, numpy as np, scipy.io as sio
 d = sys.argv[1]

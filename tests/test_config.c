@@ -238,7 +238,19 @@ static void check_table(void)
         }
     }
     check_int("every table default and bound parses and is in range", bad, 0);
-    check_true("the table has every key of config.h (57 rows)", ds_params_count == 57);
+    check_true("the table has every key of config.h (58 rows)", ds_params_count == 58);
+    /* output.plot_format: png by default, each word stored, others refused */
+    ds_config pc;
+    ds_config_default(&pc);
+    ds_error perr;
+    check_true("output.plot_format defaults to png", pc.output.plot_format == DS_PLOT_FORMAT_PNG);
+    check_int("output.plot_format=svg is accepted", ds_config_set(&pc, "output.plot_format=svg", &perr), DS_OK);
+    check_true("... and stored", pc.output.plot_format == DS_PLOT_FORMAT_SVG);
+    check_int("output.plot_format=both is accepted", ds_config_set(&pc, "output.plot_format=both", &perr), DS_OK);
+    check_true("... and stored", pc.output.plot_format == DS_PLOT_FORMAT_BOTH);
+    check_int("output.plot_format=eps is refused", ds_config_set(&pc, "output.plot_format=eps", &perr), DS_ERR_INPUT);
+    check_true("... naming the key and the choices", strstr(perr.message, "output.plot_format") &&
+                                                     strstr(perr.message, "png, svg or both"));
 }
 
 int main(void)

@@ -235,7 +235,7 @@ static void test_waveform(void)
     }
     ds_error err = {0};
     int st = ds_plot_waveform(OUT, "waveform", t_w, a_w, NW, 3.0 / bpfo - 1e-3, 3.0 / bpfo + 8e-3,
-                              "a_x (m/s²)", &err);
+                              "a_x (m/s²)", 0, &err);
     check_int("the waveform figure is written", st, DS_OK);
     if (st) printf("  %s\n", err.message);
     check_files("waveform", OUT "/waveform", DS_PLOT_WIDTH, DS_PLOT_HEIGHT);
@@ -311,9 +311,9 @@ static void test_spectrum(void)
         a[i] = 1e-3 + 0.5 * exp(-pow((f[i] - 3000.0) / 150.0, 2)) + 0.05 * exp(-pow((f[i] - 87.3) / 5.0, 2));
     }
     ds_error err = {0};
-    check_int("the linear amplitude spectrum is written", ds_plot_spectrum(OUT, "spectrum", f, a, N, 10000.0, 0, NULL, &err), DS_OK);
+    check_int("the linear amplitude spectrum is written", ds_plot_spectrum(OUT, "spectrum", f, a, N, 10000.0, 0, NULL, 0, &err), DS_OK);
     check_files("spectrum", OUT "/spectrum", DS_PLOT_WIDTH, DS_PLOT_HEIGHT);
-    check_int("the log-amplitude spectrum is written", ds_plot_spectrum(OUT, "spectrum_log", f, a, N, 0.0, 1, NULL, &err), DS_OK);
+    check_int("the log-amplitude spectrum is written", ds_plot_spectrum(OUT, "spectrum_log", f, a, N, 0.0, 1, NULL, 0, &err), DS_OK);
     check_files("log spectrum", OUT "/spectrum_log", DS_PLOT_WIDTH, DS_PLOT_HEIGHT);
 }
 
@@ -333,7 +333,7 @@ static int write_envelope(const char *stem, const char *labels[4])
     ds_plot_marker m[4] = {{bpfo, labels[0], 0}, {2 * bpfo, labels[1], 0},
                            {bpfi, labels[2], DS_PLOT_PURPLE}, {bsf, labels[3], 0}};
     ds_error err = {0};
-    return ds_plot_envelope(OUT, stem, f_e, a_e, 4001, 500.0, m, 4, NULL, &err);
+    return ds_plot_envelope(OUT, stem, f_e, a_e, 4001, 500.0, m, 4, NULL, 0, &err);
 }
 
 static void test_envelope(void)
@@ -404,7 +404,7 @@ static void test_profile_and_force(void)
     ds_error err = {0};
     check_int("the dent profile figure is written", ds_plot_profile(OUT, "profile", s, z, e, N, &err), DS_OK);
     check_files("profile", OUT "/profile", DS_PLOT_WIDTH, DS_PLOT_HEIGHT);
-    check_int("the contact force figure is written", ds_plot_force(OUT, "force", t, q, N, 850.0, &err), DS_OK);
+    check_int("the contact force figure is written", ds_plot_force(OUT, "force", t, q, N, 850.0, 0, &err), DS_OK);
     check_files("force", OUT "/force", DS_PLOT_WIDTH, DS_PLOT_HEIGHT);
     /* the healthy level: one horizontal black dashed line, drawn in
      * segments all at the same height */
@@ -421,7 +421,7 @@ static void test_failures(void)
     double x[2] = {0, 1}, y[2] = {1, 2};
     /* a regular file where a directory should be: nothing can be created below it */
     check_int("a blocking file is created", ds_outfile_write_text(OUT "/afile", "x\n", &err), DS_OK);
-    int st = ds_plot_force(OUT "/afile/sub", "force", x, y, 2, 1.0, &err);
+    int st = ds_plot_force(OUT "/afile/sub", "force", x, y, 2, 1.0, 0, &err);
     check_int("plotting into an unwritable directory fails with DS_ERR_IO", st, DS_ERR_IO);
     check_true("  and says which path", strstr(err.message, "afile") != NULL);
     ds_plot_series s = {.x = x, .y = y, .n = 2};
@@ -466,7 +466,7 @@ static void *plot_job(void *arg)
     char stem[64];
     snprintf(stem, sizeof stem, "thread%d", j->id);
     ds_error err = {0};
-    j->status = ds_plot_spectrum(OUT, stem, x, y, 500, 0.0, 0, "y (1)", &err);
+    j->status = ds_plot_spectrum(OUT, stem, x, y, 500, 0.0, 0, "y (1)", 0, &err);
     return NULL;
 }
 
@@ -528,9 +528,9 @@ int main(void)
     FILE *cap = tmpfile();
     dup2(fileno(cap), 1);
     dup2(fileno(cap), 2);
-    int st = ds_plot_spectrum(OUT, "quiet_a", f, amp, 2000, 0.0, 1, NULL, &err);
-    st |= ds_plot_envelope(OUT, "quiet_b", f, amp, 2000, 500.0, mk, 1, NULL, &err);
-    st |= ds_plot_waveform(OUT, "quiet_c", f, amp, 2000, 10.0, 20.0, NULL, &err);
+    int st = ds_plot_spectrum(OUT, "quiet_a", f, amp, 2000, 0.0, 1, NULL, 0, &err);
+    st |= ds_plot_envelope(OUT, "quiet_b", f, amp, 2000, 500.0, mk, 1, NULL, 0, &err);
+    st |= ds_plot_waveform(OUT, "quiet_c", f, amp, 2000, 10.0, 20.0, NULL, 0, &err);
     fflush(stdout);
     fflush(stderr);
     long captured = ftell(cap);

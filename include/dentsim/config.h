@@ -73,12 +73,22 @@ typedef enum ds_output_format {
     DS_FORMAT_BOTH      /* signal.csv and signal.h5 */
 } ds_output_format;
 
+/* output.plot_format: the files of each figure of a run (output.plots):
+ * PNG only (the default: the SVG cost about as much again as the PNG),
+ * SVG only, or both. */
+typedef enum ds_plot_format {
+    DS_PLOT_FORMAT_PNG = 0, /* stem.png */
+    DS_PLOT_FORMAT_SVG,     /* stem.svg */
+    DS_PLOT_FORMAT_BOTH     /* stem.png and stem.svg */
+} ds_plot_format;
+
 typedef struct ds_output_params {
     bool forces;        /* write forces.csv */
     bool mat;           /* write signal.mat */
-    bool plots;         /* write PNG/SVG plots */
+    bool plots;         /* write the figures */
     ds_channel channel; /* analysed signal */
     ds_output_format format; /* files of the signal and forces */
+    ds_plot_format plot_format; /* files of each figure */
 } ds_output_params;
 
 /* Streamed analysis of a record (docs/model.md section 10): Welch segments

@@ -112,17 +112,23 @@ typedef struct ds_plot_panel {
     double span_x0, span_x1;
 } ds_plot_panel;
 
+/* The files a figure is written to (bits; 0 means both). */
+#define DS_PLOT_PNG 1u  /* path_stem.png */
+#define DS_PLOT_SVG 2u  /* path_stem.svg */
+
 /* A figure: a title over 1 or 2 panels stacked top to bottom. */
 typedef struct ds_plot_figure {
     const char *title;     /* figure title; may be NULL */
     const ds_plot_panel *panels; /* npanels panels, borrowed */
     size_t npanels;        /* 1 .. DS_PLOT_MAX_PANELS */
+    unsigned formats;      /* DS_PLOT_PNG | DS_PLOT_SVG; 0: both */
 } ds_plot_figure;
 
 /* A panel with all limits automatic and everything else empty. */
 ds_plot_panel ds_plot_panel_default(void);
 
-/* Draw fig to path_stem.png and path_stem.svg (width_px × height_px each,
+/* Draw fig to path_stem.png and path_stem.svg, or the one fig->formats
+ * names (width_px × height_px each,
  * within DS_PLOT_MIN_SIZE..DS_PLOT_MAX_SIZE).  The directory must exist.
  * Returns DS_OK; DS_ERR_INPUT for a malformed figure (no panels, too many,
  * NULL arrays, limits with min >= max, size out of range, no finite data
@@ -155,9 +161,10 @@ typedef struct ds_plot_field {
 int ds_plot_field_write(const ds_plot_field *f, const char *path_stem, int width_px,
                         int height_px, ds_error *err);
 
-/* ---- The dentsim figures.  Each writes dir/stem.png and dir/stem.svg at
- * DS_PLOT_WIDTH × DS_PLOT_HEIGHT, creating dir if missing.  Arrays are
- * borrowed, in SI units; errors as ds_plot_write(). */
+/* ---- The dentsim figures.  Each writes dir/stem.png and dir/stem.svg (the
+ * ones `formats` names, DS_PLOT_PNG | DS_PLOT_SVG, where it takes one; 0:
+ * both) at DS_PLOT_WIDTH × DS_PLOT_HEIGHT, creating dir if missing.  Arrays
+ * are borrowed, in SI units; errors as ds_plot_write(). */
 
 /* Acceleration waveform: the whole record on top (t in s), and below a zoom
  * on [zoom_t0, zoom_t1] (s, shown in ms; y scaled to the zoomed data), e.g.
@@ -166,14 +173,14 @@ int ds_plot_field_write(const ds_plot_field *f, const char *path_stem, int width
  * ylabel e.g. "a_x (m/s²)"; NULL: "acceleration (m/s²)". */
 int ds_plot_waveform(const char *dir, const char *stem, const double *t,
                      const double *a, size_t n, double zoom_t0, double zoom_t1,
-                     const char *ylabel, ds_error *err);
+                     const char *ylabel, unsigned formats, ds_error *err);
 
 /* Amplitude spectrum amp(f), f in Hz, shown on 0..fmax (fmax <= 0 or NaN:
  * the whole f range); log_y non-zero: logarithmic amplitude axis.
  * ylabel NULL: "amplitude (m/s²)". */
 int ds_plot_spectrum(const char *dir, const char *stem, const double *f,
                      const double *amp, size_t n, double fmax, int log_y,
-                     const char *ylabel, ds_error *err);
+                     const char *ylabel, unsigned formats, ds_error *err);
 
 /* Envelope spectrum amp(f) on 0..fmax Hz with the characteristic
  * frequencies markers[i].x (Hz) drawn as dashed vertical lines labelled
@@ -182,7 +189,7 @@ int ds_plot_spectrum(const char *dir, const char *stem, const double *f,
 int ds_plot_envelope(const char *dir, const char *stem, const double *f,
                      const double *amp, size_t n, double fmax,
                      const ds_plot_marker *markers, size_t nmarkers,
-                     const char *ylabel, ds_error *err);
+                     const char *ylabel, unsigned formats, ds_error *err);
 
 /* Dent profile z(s) and finite-ball envelope e(s) (s, z, e in m; shown as
  * s in mm, z and e in µm).  e may be NULL (only z is drawn). */
@@ -193,7 +200,8 @@ int ds_plot_profile(const char *dir, const char *stem, const double *s,
  * Q in N) with the healthy load q_healthy (N) as a dashed horizontal line
  * (left out if NaN). */
 int ds_plot_force(const char *dir, const char *stem, const double *t,
-                  const double *q, size_t n, double q_healthy, ds_error *err);
+                  const double *q, size_t n, double q_healthy, unsigned formats,
+                  ds_error *err);
 
 #ifdef __cplusplus
 }

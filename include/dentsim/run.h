@@ -13,11 +13,13 @@
  *   spectrum.csv, envelope.csv  amplitude and squared-envelope spectra of
  *                the channel (f_hz, amplitude)
  *   signal.mat   t, x, y, ax, ay (...), fs and the parameters, when output.mat = on
- *   waveform, spectrum, envelope, force .png/.svg  when output.plots = on,
+ *   waveform, spectrum, envelope, force .png (.svg, or both, as
+ *                output.plot_format says) when output.plots = on,
  *                with passage.csv (t_s, Q_N: the force figure's data)
  * Every file is written under a temporary name and renamed when complete;
- * summary.json comes last, so its presence marks a complete run and its
- * wall_seconds covers every other output.  On failure nothing of the run is
+ * summary.json comes last, so its presence marks a complete run, and its
+ * wall_seconds covers every other output but signal.h5's attributes and
+ * close (signal.h5's summary_json is the same text, built once).  On failure nothing of the run is
  * left behind: temporary files are removed, files already renamed are
  * removed again, and a directory the run created is removed.  Rows are
  * written as they

@@ -33,12 +33,20 @@ static const char *format_name(int i)
     return i >= 0 && i < 3 ? formats[i] : NULL;
 }
 
+/* output.plot_format's words, in ds_plot_format order. */
+static const char *plot_format_name(int i)
+{
+    static const char *const formats[] = {"png", "svg", "both"};
+    return i >= 0 && i < 3 ? formats[i] : NULL;
+}
+
 /* Enum values are stored through int: make sure that is their size. */
 _Static_assert(sizeof(ds_race) == sizeof(int), "enum size");
 _Static_assert(sizeof(ds_dent_form) == sizeof(int), "enum size");
 _Static_assert(sizeof(ds_dent_law) == sizeof(int), "enum size");
 _Static_assert(sizeof(ds_channel) == sizeof(int), "enum size");
 _Static_assert(sizeof(ds_output_format) == sizeof(int), "enum size");
+_Static_assert(sizeof(ds_plot_format) == sizeof(int), "enum size");
 
 #define DS_STR_(x) #x
 #define DS_STR(x) DS_STR_(x) /* a limit's number in a help text */
@@ -190,12 +198,17 @@ const ds_param ds_params[] = {
     /* output */
     OUT(forces, "also write each ball's contact force (forces.csv, or the dataset forces of signal.h5)", "off"),
     OUT(mat, "also write a MATLAB file (signal.mat)", "off"),
-    OUT(plots, "write PNG/SVG plots", "on"),
+    OUT(plots, "write the figures of a run (waveform, spectrum, envelope, force; files as "
+        "output.plot_format says)", "on"),
     CHOICE(DS_AREA_OUTPUT, ds_output_params, "output", channel, DS_STORE_ENUM, "ax",
            ds_channel_name, "signal analysed: one of the model's output columns"),
     CHOICE(DS_AREA_OUTPUT, ds_output_params, "output", format, DS_STORE_ENUM, "csv", format_name,
            "files of the signal and the forces: csv (signal.csv, forces.csv), hdf5 (signal.h5: "
            "one chunked, compressed dataset per column) or both"),
+    CHOICE(DS_AREA_OUTPUT, ds_output_params, "output", plot_format, DS_STORE_ENUM, "png",
+           plot_format_name,
+           "files of each figure of a run (output.plots): png, svg (vector, about as costly "
+           "again as the PNG) or both"),
 
     /* analysis of the record, streamed (docs/model.md section 10) */
     AN(segment, DS_UNIT_TIME, "4 s", "0 s", "1000 s", 0,

@@ -2,7 +2,7 @@
  *
  * Each function takes plain arrays in SI units, converts to display units
  * (ms, kHz, mm, µm) in copies it owns, fills a ds_plot_figure and writes
- * dir/stem.{png,svg} at the default size.  Nothing here touches PLplot. */
+ * dir/stem.png and/or dir/stem.svg at the default size.  Nothing here touches PLplot. */
 #include "dentsim/alloc.h"
 #include "dentsim/plot.h"
 
@@ -50,7 +50,8 @@ static int write_default(const ds_plot_figure *fig, const char *dir, const char 
 }
 
 int ds_plot_waveform(const char *dir, const char *stem, const double *t, const double *a, size_t n,
-                     double zoom_t0, double zoom_t1, const char *ylabel, ds_error *err)
+                     double zoom_t0, double zoom_t1, const char *ylabel, unsigned formats,
+                     ds_error *err)
 {
     int st = check_arrays("waveform", t, a, n, err);
     if (st)
@@ -81,7 +82,8 @@ int ds_plot_waveform(const char *dir, const char *stem, const double *t, const d
         p[1].xmin = zoom_t0 * 1e3;
         p[1].xmax = zoom_t1 * 1e3;
     }
-    ds_plot_figure fig = {.title = "Acceleration waveform", .panels = p, .npanels = zoom ? 2 : 1};
+    ds_plot_figure fig = {.title = "Acceleration waveform", .panels = p, .npanels = zoom ? 2 : 1,
+                          .formats = formats};
     st = write_default(&fig, dir, stem, err);
     free(tms);
     return st;
@@ -90,7 +92,8 @@ int ds_plot_waveform(const char *dir, const char *stem, const double *t, const d
 /* Spectrum-like panel: f in Hz shown in kHz above 5 kHz. */
 static int write_spectrum(const char *dir, const char *stem, const char *title, const double *f,
                           const double *amp, size_t n, double fmax, int log_y, const char *ylabel,
-                          const ds_plot_marker *markers, size_t nmarkers, ds_error *err)
+                          const ds_plot_marker *markers, size_t nmarkers, unsigned formats,
+                          ds_error *err)
 {
     int st = check_arrays(stem, f, amp, n, err);
     if (st)
@@ -122,7 +125,7 @@ static int write_spectrum(const char *dir, const char *stem, const char *title, 
         p.xmax = fmax * k;
     if (!log_y)
         p.ymin = 0.0;
-    ds_plot_figure fig = {.title = title, .panels = &p, .npanels = 1};
+    ds_plot_figure fig = {.title = title, .panels = &p, .npanels = 1, .formats = formats};
     st = write_default(&fig, dir, stem, err);
     free(fx);
     free(mk);
@@ -130,20 +133,21 @@ static int write_spectrum(const char *dir, const char *stem, const char *title, 
 }
 
 int ds_plot_spectrum(const char *dir, const char *stem, const double *f, const double *amp, size_t n,
-                     double fmax, int log_y, const char *ylabel, ds_error *err)
+                     double fmax, int log_y, const char *ylabel, unsigned formats, ds_error *err)
 {
     return write_spectrum(dir, stem, "Amplitude spectrum", f, amp, n, fmax, log_y,
-                          ylabel ? ylabel : "amplitude (m/s²)", NULL, 0, err);
+                          ylabel ? ylabel : "amplitude (m/s²)", NULL, 0, formats, err);
 }
 
 int ds_plot_envelope(const char *dir, const char *stem, const double *f, const double *amp, size_t n,
                      double fmax, const ds_plot_marker *markers, size_t nmarkers, const char *ylabel,
-                     ds_error *err)
+                     unsigned formats, ds_error *err)
 {
     if (nmarkers && !markers)
         return ds_error_set(err, DS_ERR_INPUT, "plot envelope: %zu markers but the array is NULL", nmarkers);
     return write_spectrum(dir, stem, "Envelope spectrum", f, amp, n, fmax, 0,
-                          ylabel ? ylabel : "squared envelope (m²/s⁴)", markers, nmarkers, err);
+                          ylabel ? ylabel : "squared envelope (m²/s⁴)", markers, nmarkers, formats,
+                          err);
 }
 
 int ds_plot_profile(const char *dir, const char *stem, const double *s, const double *z, const double *e,
@@ -175,7 +179,7 @@ int ds_plot_profile(const char *dir, const char *stem, const double *s, const do
 }
 
 int ds_plot_force(const char *dir, const char *stem, const double *t, const double *q, size_t n,
-                  double q_healthy, ds_error *err)
+                  double q_healthy, unsigned formats, ds_error *err)
 {
     int st = check_arrays("force", t, q, n, err);
     if (st)
@@ -200,7 +204,8 @@ int ds_plot_force(const char *dir, const char *stem, const double *t, const doub
     p.series = ser;
     p.nseries = isfinite(q_healthy) && lo < hi ? 2 : 1;
     p.ymin = 0.0; /* a contact force is >= 0: show loss of contact against zero */
-    ds_plot_figure fig = {.title = "Ball contact force through the dent", .panels = &p, .npanels = 1};
+    ds_plot_figure fig = {.title = "Ball contact force through the dent", .panels = &p, .npanels = 1,
+                          .formats = formats};
     st = write_default(&fig, dir, stem, err);
     free(tms);
     return st;

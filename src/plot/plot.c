@@ -6,7 +6,7 @@
  *      points inside the x limits (plus one neighbour each side, so lines
  *      run to the edge), decimate to min/max per pixel column, take log10
  *      for a log axis (no PLplot, no lock);
- *   3. for the PNG and the SVG: open a temporary file, and, under the plot
+ *   3. for the PNG and the SVG (those fig->formats names): open a temporary file, and, under the plot
  *      lock, create a fresh PLplot stream, draw, end the stream; then rename
  *      the file into place.  The SVG stream ("svgcairo") writes the file
  *      itself; the PNG is drawn by "extcairo" (the same cairo rendering)
@@ -893,13 +893,16 @@ int ds_plot_write(const ds_plot_figure *fig, const char *path_stem, int width_px
         snprintf(svg, sizeof svg, "%s.svg", path_stem) >= (int)sizeof svg)
         return ds_error_set(err, DS_ERR_INPUT, "plot %s.png is longer than the %d-byte limit",
                             path_stem, DS_PATH_MAX - 1);
+    unsigned want = fig->formats & (DS_PLOT_PNG | DS_PLOT_SVG);
+    if (!want)
+        want = DS_PLOT_PNG | DS_PLOT_SVG;
     prep_figure pf;
     st = prepare(fig, width_px, height_px, &pf, err);
-    if (!st)
+    if (!st && (want & DS_PLOT_PNG))
         st = render_file(&pf, "extcairo", png, err);
-    if (!st) {
+    if (!st && (want & DS_PLOT_SVG)) {
         st = render_file(&pf, "svgcairo", svg, err);
-        if (st)
+        if (st && (want & DS_PLOT_PNG))
             remove(png); /* both or neither */
     }
     prep_free(&pf);

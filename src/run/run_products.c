@@ -183,6 +183,10 @@ static int products_plots(const ds_run_sink *s, const char *dir, const ds_config
     const ds_analysis *a = &s->analysis;
     size_t n = s->channel.n;
     double fs = cfg->simulation.sample_rate;
+    ds_plot_format pf = cfg->output.plot_format;
+    unsigned fmt = pf == DS_PLOT_FORMAT_SVG    ? DS_PLOT_SVG
+                   : pf == DS_PLOT_FORMAT_BOTH ? DS_PLOT_PNG | DS_PLOT_SVG
+                                               : DS_PLOT_PNG;
     double *t = ds_malloc(n * sizeof *t), *f = NULL;
     if (!t)
         return ds_error_set(err, DS_ERR_NOMEM, "out of memory for plots");
@@ -203,7 +207,7 @@ static int products_plots(const ds_run_sink *s, const char *dir, const ds_config
     }
     char ylabel[64];
     snprintf(ylabel, sizeof ylabel, "%s (m/s²)", ds_model_get_type(s->model)->output_names[s->channel_col]);
-    int st = ds_plot_waveform(dir, "waveform", t, s->channel.data, n, z0, z1, ylabel, err);
+    int st = ds_plot_waveform(dir, "waveform", t, s->channel.data, n, z0, z1, ylabel, fmt, err);
     size_t m = a->spectrum.n_bins > a->envelope.n_bins ? a->spectrum.n_bins : a->envelope.n_bins;
     if (st == DS_OK && !(f = ds_malloc(m * sizeof *f)))
         st = ds_error_set(err, DS_ERR_NOMEM, "out of memory for plots");
@@ -211,7 +215,7 @@ static int products_plots(const ds_run_sink *s, const char *dir, const ds_config
         for (size_t k = 0; k < a->spectrum.n_bins; k++)
             f[k] = (double)k * a->spectrum.df;
         st = ds_plot_spectrum(dir, "spectrum", f, a->spectrum.amplitude, a->spectrum.n_bins,
-                              fs / 2.0, 1, NULL, err);
+                              fs / 2.0, 1, NULL, fmt, err);
     }
     if (st == DS_OK) {
         const ds_frequencies *q = &res->frequencies;
@@ -223,11 +227,11 @@ static int products_plots(const ds_run_sink *s, const char *dir, const ds_config
             f[k] = (double)k * a->envelope.df;
         double fmax = 4.0 * q->bpfi_hz;
         st = ds_plot_envelope(dir, "envelope", f, a->envelope.amplitude, a->envelope.n_bins, fmax,
-                              mk, sizeof mk / sizeof mk[0], NULL, err);
+                              mk, sizeof mk / sizeof mk[0], NULL, fmt, err);
     }
     if (st == DS_OK && s->pass_t.n > 1)
         st = ds_plot_force(dir, "force", s->pass_t.data, s->pass_q.data, s->pass_t.n,
-                           s->pass_q.data[0], err);
+                           s->pass_q.data[0], fmt, err);
     if (st == DS_OK && s->pass_t.n > 1)
         st = products_passage_csv(s, dir, err);
     free(t);

@@ -81,7 +81,7 @@ static int trend_plot(const char *dir, const ds_sweep_grid *g, const ds_sweep_me
     panel.ylabel = metric_labels[mi];
     panel.series = series;
     panel.nseries = (size_t)nl;
-    ds_plot_figure fig = {title, &panel, 1};
+    ds_plot_figure fig = {.title = title, .panels = &panel, .npanels = 1}; /* PNG and SVG */
     st = ds_plot_write(&fig, stem, DS_PLOT_WIDTH, DS_PLOT_HEIGHT, err);
     ds_free(stem);
     ds_free(y);
