@@ -78,16 +78,16 @@ static size_t round_trip(const char *what, const double *v, size_t n, uint32_t *
 
 static void test_shuffle(void)
 {
-    unsigned char in[8 * 40], a[8 * 40], b[8 * 40];
+    unsigned char in[8 * 80], a[8 * 80], b[8 * 80];
     for (size_t i = 0; i < sizeof in; i++)
         in[i] = (unsigned char)next_u64();
     int same = 1;
-    for (size_t n = 1; n <= 40; n++) {
+    for (size_t n = 1; n <= 80; n++) { /* blocks of 16 and 8 and the rest */
         ds_h5_shuffle8(in, n, a);
         shuffle_bytes(in, n, b);
         same &= memcmp(a, b, 8 * n) == 0;
     }
-    check_true("the transpose shuffle equals the byte loop for 1 to 40 values", same);
+    check_true("the transpose shuffle equals the byte loop for 1 to 80 values", same);
 }
 
 int main(void)
@@ -104,10 +104,18 @@ int main(void)
     size_t z = round_trip("random doubles", v, N, &mask);
     check_int("random doubles: the deflate filter is marked skipped", (long)mask, 2);
 
-    for (size_t i = 0; i < N; i++)
-        v[i] = 0.05 + (double)i / 48000.0;
-    z = round_trip("a time column t = 0.05 s + k / 48 kHz", v, N, &mask);
-    check_true("a time column packs to under a sixth (7.8 kB of 64 kB)", mask == 0 && z < 8 * N / 6);
+    /* a run's time column, 1 s from 0.05 s at 48 kHz, chunk after chunk: its
+     * planes pack by LZ77 over more than the 1 KiB probe (the first chunk's
+     * lower planes are judged not to and stored; later chunks find them) */
+    size_t zt = 0;
+    unsigned pt = DS_H5_P0_UNKNOWN;
+    for (size_t c0 = 0; c0 < BIG; c0 += N) {
+        size_t m = BIG - c0 < N ? BIG - c0 : N;
+        for (size_t i = 0; i < N; i++)
+            v[i] = i < m ? 0.05 + (double)(c0 + i) / 48000.0 : 0.0;
+        zt += round_trip_from("a time column t = 0.05 s + k / 48 kHz", v, N, &pt, &mask);
+    }
+    check_true("a 1 s time column packs to under a quarter (72 kB of 384 kB)", zt < 8 * BIG / 4);
 
     for (size_t i = 0; i < BIG; i++) /* smooth, with noisy low mantissa bytes */
         v[i] = 1e-5 * sin(2.0 * M_PI * 107.0 * (double)i / 48000.0) *

@@ -17,8 +17,11 @@
  * libdeflate's level 1 packs them in 15–35 instructions a byte, LZ77 and
  * Huffman both (zlib's Huffman-only strategy took 69 and found no repeats).
  * "Packs": libdeflate's level-1 output of the plane's first
- * DS_H5_PROBE_BYTES is at most 7/8 of them (probed for the planes next to
- * the previous chunk's p0, see ds_h5_chunk_encode).  A chunk that does not shrink
+ * DS_H5_PROBE_BYTES is at most half of them (probed for the planes next to
+ * the previous chunk's p0, see ds_h5_chunk_encode): a plane that shrinks by
+ * less saves a few kB of a chunk for about 25 instructions a byte (with
+ * 7/8, the planes that shrank to 1/2..7/8 cost 2 M instructions a recorded
+ * second and saved 3 % of signal.h5).  A chunk that does not shrink
  * overall is stored shuffled only, its filter mask telling HDF5 that the
  * deflate filter (filter 1) was skipped, as HDF5 does for an optional
  * filter. */

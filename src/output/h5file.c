@@ -26,6 +26,8 @@ static pthread_mutex_t h5_lock = PTHREAD_MUTEX_INITIALIZER;
 struct ds_h5file {
     hid_t fid;                 /* the open temporary file */
     hid_t str_type;            /* variable-length UTF-8 string type */
+    hid_t scalar;              /* a scalar dataspace, every scalar attribute's
+                                  (one, not one made and closed each) */
     ds_h5rows *rows;           /* open row sets, a singly linked list */
     char path[DS_PATH_MAX];    /* final name */
     char tmp[DS_PATH_MAX + 64];/* temporary name, renamed on commit */
@@ -204,9 +206,12 @@ int ds_h5_create(ds_h5file **out, const char *path, ds_error *err)
     if (fapl >= 0)
         H5Pclose(fapl);
     f->str_type = f->fid >= 0 ? H5Tcopy(H5T_C_S1) : H5I_INVALID_HID;
-    if (f->str_type < 0 || H5Tset_size(f->str_type, H5T_VARIABLE) < 0 ||
+    f->scalar = f->str_type >= 0 ? H5Screate(H5S_SCALAR) : H5I_INVALID_HID;
+    if (f->str_type < 0 || f->scalar < 0 || H5Tset_size(f->str_type, H5T_VARIABLE) < 0 ||
         H5Tset_cset(f->str_type, H5T_CSET_UTF8) < 0) {
         int st = h5_fail(err, f->reason, path, "create the HDF5 file", path);
+        if (f->scalar >= 0)
+            H5Sclose(f->scalar);
         if (f->str_type >= 0)
             H5Tclose(f->str_type);
         if (f->fid >= 0) {
@@ -343,16 +348,19 @@ static hid_t attr_create(ds_h5file *f, hid_t o, const char *name, hid_t ft, hid_
 }
 
 /* Attach attribute `name` of memory type mt / file type ft and dataspace
- * `space` (consumed) holding `v` to object obj.  Lock taken. */
+ * `space` (consumed unless it is the file's scalar one) holding `v` to
+ * object obj.  Lock taken. */
 static int attr_put(ds_h5file *f, const char *obj, const char *name, hid_t mt, hid_t ft,
                     hid_t space, const void *v, ds_error *err)
 {
+    bool own = !f || space != f->scalar;
     int st = check_name(f, obj, err);
     if (st == DS_OK && (!name || !name[0]))
         st = ds_error_set(err, DS_ERR_INPUT, "%s: an attribute of '%s' needs a name", f->path, obj);
     if (st) {
         lock();
-        H5Sclose(space);
+        if (own && space >= 0)
+            H5Sclose(space);
         unlock();
         return st;
     }
@@ -369,30 +377,27 @@ static int attr_put(ds_h5file *f, const char *obj, const char *name, hid_t mt, h
         H5Aclose(a);
     if (o >= 0 && o != f->obj)
         H5Oclose(o);
-    if (space >= 0)
+    if (own && space >= 0)
         H5Sclose(space);
     unlock();
     return st;
 }
 
-static hid_t scalar_space(void)
+static hid_t scalar_space(const ds_h5file *f)
 {
-    lock();
-    hid_t s = H5Screate(H5S_SCALAR);
-    unlock();
-    return s;
+    return f ? f->scalar : H5I_INVALID_HID;
 }
 
 int ds_h5_attr_double(ds_h5file *f, const char *obj, const char *name, double value,
                       ds_error *err)
 {
-    return attr_put(f, obj, name, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, scalar_space(), &value, err);
+    return attr_put(f, obj, name, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, scalar_space(f), &value, err);
 }
 
 int ds_h5_attr_int64(ds_h5file *f, const char *obj, const char *name, int64_t value,
                      ds_error *err)
 {
-    return attr_put(f, obj, name, H5T_NATIVE_INT64, H5T_STD_I64LE, scalar_space(), &value, err);
+    return attr_put(f, obj, name, H5T_NATIVE_INT64, H5T_STD_I64LE, scalar_space(f), &value, err);
 }
 
 int ds_h5_attr_string(ds_h5file *f, const char *obj, const char *name, const char *value,
@@ -402,7 +407,7 @@ int ds_h5_attr_string(ds_h5file *f, const char *obj, const char *name, const cha
         return ds_error_set(err, DS_ERR_INPUT, "%s: attribute '%s' has no value",
                             f ? f->path : "?", name ? name : "");
     return attr_put(f, obj, name, f ? f->str_type : H5I_INVALID_HID,
-                    f ? f->str_type : H5I_INVALID_HID, scalar_space(), &value, err);
+                    f ? f->str_type : H5I_INVALID_HID, scalar_space(f), &value, err);
 }
 
 int ds_h5_attr_doubles(ds_h5file *f, const char *obj, const char *name, const double *v,
@@ -654,6 +659,7 @@ int ds_h5_commit(ds_h5file *f, ds_error *err)
     }
     lock();
     obj_release(f);
+    H5Sclose(f->scalar);
     H5Tclose(f->str_type);
     if (note(f->reason, H5Fclose(f->fid)) < 0 && st == DS_OK)
         st = h5_fail(err, f->reason, f->path, "close the HDF5 file", f->path);
@@ -675,6 +681,7 @@ void ds_h5_abort(ds_h5file *f)
     obj_release(f);
     for (ds_h5rows *r = f->rows; r; r = r->next)
         H5Dclose(r->did);
+    H5Sclose(f->scalar);
     H5Tclose(f->str_type);
     H5Fclose(f->fid);
     H5Eclear2(H5E_DEFAULT);
