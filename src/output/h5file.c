@@ -35,6 +35,12 @@ struct ds_h5file {
                                   at once: the next HDF5 call clears it */
     struct libdeflate_compressor *z; /* level 1, for every row set's chunks
                                   (made with the first; one thread uses f) */
+    unsigned char *shuf, *zbuf;/* direct writes: a chunk shuffled and its
+                                  deflated form, zcap bytes each, shared by
+                                  the row sets (one flushes at a time; fresh
+                                  buffers per row set cost 130 page faults a
+                                  run) */
+    size_t zcap;
     hid_t obj;                 /* the object attributes went to last, kept
                                   open for the next (a group's many), or
                                   H5I_INVALID_HID; closed before the file */
@@ -51,9 +57,8 @@ struct ds_h5rows {
     size_t written;     /* rows in the dataset */
     size_t buffered;    /* rows in buf, not yet written */
     void *buf;          /* chunk_rows rows of kind (strings: owned char *) */
-    unsigned char *shuf, *zbuf; /* direct writes: the shuffled chunk and its
-                                   deflated form, a chunk's bytes each (NULL
-                                   for strings) */
+    bool direct;        /* chunks written past the filters (h5_chunk.h):
+                           not strings, little-endian hosts */
     unsigned p0;        /* first packed plane of the last chunk (h5_chunk.h) */
     char name[256];     /* for messages */
 };
@@ -451,7 +456,7 @@ static size_t rows_encode(ds_h5rows *r, const unsigned char **data, uint32_t *ma
 {
     size_t row = (r->width ? r->width : 1) * kind_size(r->kind);
     memset((unsigned char *)r->buf + r->buffered * row, 0, (r->chunk_rows - r->buffered) * row);
-    return ds_h5_chunk_encode(r->file->z, r->buf, rows_chunk_bytes(r), r->shuf, r->zbuf, &r->p0,
+    return ds_h5_chunk_encode(r->file->z, r->buf, rows_chunk_bytes(r), r->file->shuf, r->file->zbuf, &r->p0,
                               data, mask);
 }
 
@@ -475,14 +480,17 @@ int ds_h5_rows_create(ds_h5file *f, const char *name, ds_h5_kind kind, size_t wi
     *r = (ds_h5rows){.file = f, .kind = kind, .width = width, .chunk_rows = cr, .buf = buf};
     if (DS_H5_DIRECT && kind != DS_H5_STRING) {
         size_t bytes = rows_chunk_bytes(r);
-        r->shuf = ds_malloc(bytes);
-        r->zbuf = r->shuf ? ds_malloc(bytes) : NULL;
-        if (r->zbuf && !f->z)
-            f->z = libdeflate_alloc_compressor(1);
+        r->direct = true;
         r->p0 = DS_H5_P0_UNKNOWN;
-        if (!f->z) {
-            free(r->zbuf);
-            free(r->shuf);
+        if (bytes > f->zcap) {
+            unsigned char *a = ds_realloc(f->shuf, bytes), *b = a ? ds_realloc(f->zbuf, bytes) : NULL;
+            f->shuf = a ? a : f->shuf;
+            f->zbuf = b ? b : f->zbuf;
+            f->zcap = a && b ? bytes : f->zcap;
+        }
+        if (f->zcap >= bytes && !f->z)
+            f->z = libdeflate_alloc_compressor(1);
+        if (!f->z || f->zcap < bytes) {
             free(buf);
             free(r);
             return ds_error_set(err, DS_ERR_NOMEM, "%s: out of memory for row set '%s'", f->path,
@@ -497,8 +505,6 @@ int ds_h5_rows_create(ds_h5file *f, const char *name, ds_h5_kind kind, size_t wi
     st = r->did < 0 ? h5_fail(err, f->reason, f->path, "create row set", name) : DS_OK;
     unlock();
     if (st) {
-        free(r->shuf);
-        free(r->zbuf);
         free(buf);
         free(r);
         return st;
@@ -520,23 +526,23 @@ static int rows_flush(ds_h5rows *r, ds_error *err)
     hsize_t dims[2] = {r->written + r->buffered, r->width};
     const unsigned char *data = NULL;
     uint32_t mask = 0;
-    size_t size = r->zbuf ? rows_encode(r, &data, &mask) : 0;
+    size_t size = r->direct ? rows_encode(r, &data, &mask) : 0;
     lock();
     hid_t fs = H5I_INVALID_HID, ms = H5I_INVALID_HID;
     long long e = note(f->reason, H5Dset_extent(r->did, dims));
-    if (r->zbuf) {
+    if (r->direct) {
         fs = ms = 0; /* no dataspaces: nothing to close */
         if (e >= 0)
             e = note(f->reason, H5Dwrite_chunk(r->did, H5P_DEFAULT, mask, start, size, data));
     }
-    if (!r->zbuf && e >= 0 && (fs = H5Dget_space(r->did)) >= 0)
+    if (!r->direct && e >= 0 && (fs = H5Dget_space(r->did)) >= 0)
         e = note(f->reason, H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, NULL, count, NULL));
-    if (!r->zbuf && e >= 0 && fs >= 0 && (ms = H5Screate_simple(rank, count, NULL)) >= 0)
+    if (!r->direct && e >= 0 && fs >= 0 && (ms = H5Screate_simple(rank, count, NULL)) >= 0)
         e = note(f->reason, H5Dwrite(r->did, mem_type(f, r->kind), ms, fs, H5P_DEFAULT, r->buf));
     int st = e < 0 || fs < 0 || ms < 0 ? h5_fail(err, f->reason, f->path, "append to row set", r->name) : DS_OK;
-    if (!r->zbuf && ms >= 0)
+    if (!r->direct && ms >= 0)
         H5Sclose(ms);
-    if (!r->zbuf && fs >= 0)
+    if (!r->direct && fs >= 0)
         H5Sclose(fs);
     unlock();
     if (st == DS_OK) {
@@ -628,8 +634,6 @@ static void rows_release(ds_h5rows *r)
             break;
         }
     free(r->buf);
-    free(r->shuf);
-    free(r->zbuf);
     free(r);
 }
 
@@ -669,6 +673,8 @@ int ds_h5_commit(ds_h5file *f, ds_error *err)
     else
         st = ds_outfile_rename(f->tmp, f->path, err);
     libdeflate_free_compressor(f->z);
+    free(f->shuf);
+    free(f->zbuf);
     free(f);
     return st;
 }
@@ -690,5 +696,7 @@ void ds_h5_abort(ds_h5file *f)
         rows_release(f->rows);
     remove(f->tmp);
     libdeflate_free_compressor(f->z);
+    free(f->shuf);
+    free(f->zbuf);
     free(f);
 }
