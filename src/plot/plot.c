@@ -564,13 +564,16 @@ static void draw_markers(const prep_panel *pp)
 /* A band (see band()) on the PNG's cairo context cr: a pixel column's
  * extent as a rectangle of the line's width, from its bottom to its top
  * edge, each end extended by the line's width (the pad of half a width that
- * joined neighbouring columns, and the half width a round cap reaches), all
- * filled at once, clipped to the viewport as PLplot clips, in pixels of the
- * page (w x h px; PLplot's viewport and window give the mapping).  Cairo
- * fills a thousand rectangles for 34 M instructions a panel, where a
- * thousand strokes of two points (pljoin each) cost it 44 M, one stroke of
- * a thousand segments 133 M (it tessellates their overlaps), and a filled
- * polygon through PLplot more (its cairo driver strokes the outline too). */
+ * joined neighbouring columns, and the half width a round cap reaches),
+ * each filled on its own, clipped to the viewport as PLplot clips, in
+ * pixels of the page (w x h px; PLplot's viewport and window give the
+ * mapping).  Cairo fills a thousand rectangles one at a time for about 25 M
+ * instructions a panel; as one path, 34 M (it tessellates the overlaps of
+ * neighbouring columns: the union's anti-aliased edges differ from those of
+ * the rectangles painted over each other by at most 21/255 in a channel, on
+ * 0.2 % of a waveform's pixels); a thousand strokes of two points (pljoin
+ * each) 44 M, one stroke of a thousand segments 133 M, and a filled polygon
+ * through PLplot more (its cairo driver strokes the outline too). */
 static void draw_band(const prep_series *s, cairo_t *cr, int w, int h, double width_px,
                       PLINT colour)
 {
@@ -594,8 +597,8 @@ static void draw_band(const prep_series *s, cairo_t *cr, int w, int h, double wi
         double top = h - (ny0 * h + (hi - wy0) * sy) - 2.0 * pad;
         double bottom = h - (ny0 * h + (lo - wy0) * sy) + 2.0 * pad;
         cairo_rectangle(cr, px - pad, top, 2.0 * pad, bottom - top);
+        cairo_fill(cr);
     }
-    cairo_fill(cr);
     cairo_restore(cr);
 }
 
