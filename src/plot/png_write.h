@@ -22,7 +22,7 @@
 #include <stdio.h>
 
 /* Write the w x h image px (cairo's CAIRO_FORMAT_RGB24: a native 32-bit
- * word 0x00RRGGBB a pixel, rows top to bottom, `stride` >= 3 w + 1 bytes
+ * word 0x00RRGGBB a pixel, rows top to bottom, `stride` >= 4 w bytes
  * apart) to fp as an 8-bit RGB PNG; px is used as the filter's buffer (its
  * pixels are overwritten).  Returns 0, -1 on a libpng or write error, -2
  * when out of memory (fp stays open either way; the caller closes it). */
