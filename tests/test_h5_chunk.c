@@ -2,11 +2,11 @@
  * zlib's inflate (the decoder behind HDF5's deflate filter, independent of
  * libdeflate) and the shuffle written out byte by byte, to the chunk's exact
  * bytes: noise (every plane stored, the deflate filter marked skipped), a
- * regular time column (every plane packed, to under a sixth), a smooth
+ * regular 1 s time column chunk after chunk (to under a quarter), a smooth
  * signal with noisy low bytes (stored planes, then packed ones) in a chunk
  * whose stored part needs several stored blocks (> 65535 bytes), and
  * chunks of 1 and 3 values.  The 8 x 8 transpose shuffle equals the byte
- * loop for every count of values from 1 to 40. */
+ * loop for every count of values from 1 to 80. */
 #include <math.h>
 #include <stdio.h>
 #include <stdint.h>
