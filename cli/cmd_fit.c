@@ -33,8 +33,9 @@ static void help(FILE *out)
             "      (GSL Brent minimiser seeded by (a)) and fitted to the averaged passage\n"
             "      with a free gain, floor and time shift;\n"
             "  the interval is a bootstrap over the passages (2.5 and 97.5 %%).\n"
-            "The model takes the bearing, model.type, load and output.channel of --set\n"
-            "(default: the 6205, 2-DOF) and the depth and shoulder of its [dent]\n"
+            "The model takes the bearing, model.type, load and output.channel of --set,\n"
+            "over those of a run directory's summary.json (default: the 6205, 2-DOF),\n"
+            "and the depth and shoulder of --set's [dent]\n"
             "(dent.depth, dent.shoulder_height; the shoulder crest kept at\n"
             "dent.shoulder_location - dent.diameter/2 outside the rim): they are\n"
             "assumed, not estimated.\n\n"
@@ -256,7 +257,7 @@ static int run(int argc, char **argv)
         return 2;
     }
     ds_config cfg;
-    int rc = cli_load_config(&cfg, &a.o);
+    int rc = cli_fit_config(&cfg, &a.o, a.file);
     if (rc)
         return rc;
     ds_error err;

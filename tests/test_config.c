@@ -197,6 +197,32 @@ static void check_json(void)
     const cJSON *env = cJSON_GetObjectItemCaseSensitive(d2, "ball_envelope");
     check_true("JSON ball_envelope is true", cJSON_IsTrue(env));
     cJSON_Delete(j);
+    /* and back: the sections read from the JSON onto a default case */
+    ds_config d;
+    ds_config_load(&d, NULL, NULL, 0, &err);
+    const char *secs[] = {"bearing", "model", "operation", "simulation"};
+    for (int i = 0; i < 4; i++) {
+        st = ds_config_set_from_json(&d, text, secs[i], "test", &err);
+        if (!check_int("JSON section read back", st, DS_OK))
+            printf("      %s: %s\n", secs[i], err.message);
+    }
+    check_true("read back: model.type 5dof", !strcmp(d.model.type, "5dof"));
+    check_rel("read back: contact_stiffness", d.material.contact_stiffness, 8e9, 0);
+    check_rel("read back: ball_diameter exactly", d.bearing.ball_diameter, c.bearing.ball_diameter, 0);
+    check_rel("read back: resonator stiffness", d.model.resonator_stiffness, c.model.resonator_stiffness, 0);
+    check_rel("read back: seed", (double)d.simulation.seed, 42, 0);
+    check_true("read back: noise off (null)", d.simulation.noise_snr == c.simulation.noise_snr);
+    check_int("a summary's config object is read too",
+              ds_config_set_from_json(&d, "{\"config\": {\"bearing\": {\"balls\": 8}}}", "bearing",
+                                      "test", &err), DS_OK);
+    check_rel("  its balls", d.bearing.balls, 8, 0);
+    st = ds_config_set_from_json(&d, "{\"bearing\": {\"balls\": \"many\"}}", "bearing", "x.json", &err);
+    check_int("a word for balls is refused", st, DS_ERR_INPUT);
+    check_true("  naming the file and key", strstr(err.message, "x.json") && strstr(err.message, "balls"));
+    st = ds_config_set_from_json(&d, "{\"bearing\": {\"balls\": 2}}", "bearing", "x.json", &err);
+    check_int("2 balls is refused (range)", st, DS_ERR_INPUT);
+    check_int("not JSON is refused", ds_config_set_from_json(&d, "{", "bearing", "x.json", &err),
+              DS_ERR_INPUT);
     free(text);
 }
 

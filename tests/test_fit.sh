@@ -60,6 +60,24 @@ printf '%s' "$first" | grep -qE '^  Outer-race defect [0-9.]+ mm long along the 
   && [ "$(json_get "$W/auto.json" "j['race']")" = inner ] && ok "no --race: the analysis's diagnosis, inner" \
   || fail "no --race: $(cat "$W/err")"
 
+# a run directory's summary.json gives the model its bearing and model.type
+# (the recording's 5-DOF, no --set); --set still overrides it
+"$DENTSIM" fit "$W/inner_5dof_12k_2mm" --race inner --json > "$W/own.json" 2>"$W/err" \
+  && [ "$(json_get "$W/own.json" "j['model']")" = 5dof ] && ok "run directory: its model.type (5dof) is the model's" \
+  || fail "run directory's model.type: $(cat "$W/err") $(json_get "$W/own.json" "j.get('model')")"
+"$DENTSIM" run --no-plots -o "$W/fan" --set bearing.balls=8 --set bearing.ball_diameter=6.746mm \
+  --set bearing.pitch_diameter=28.5mm --set simulation.duration=1s >/dev/null 2>&1
+"$DENTSIM" fit "$W/fan" --race outer --json > "$W/fan.json" 2>"$W/err" \
+  && json_get "$W/fan.json" "j['nominal_period_s']" > "$W/t0" \
+  && close "$(cat "$W/t0")" "$("$PYTHON" -c "
+import math; Z, d, D, rpm = 8, 6.746, 28.5, 1797
+print(1 / (Z / 2 * rpm / 60 * (1 - d / D)))")" 1e-9 \
+  && ok "run directory: its bearing (6203, 8 balls) sets the fault period $(cat "$W/t0") s" \
+  || fail "run directory's bearing: $(cat "$W/err") period $(cat "$W/t0" 2>/dev/null)"
+"$DENTSIM" fit "$W/inner_5dof_12k_2mm" --race inner --set model.type=2dof --json > "$W/over.json" 2>"$W/err" \
+  && [ "$(json_get "$W/over.json" "j['model']")" = 2dof ] && ok "--set model.type overrides the run directory's" \
+  || fail "--set over the run directory: $(cat "$W/err")"
+
 # a real record (CWRU 130, 3 s excerpt, 0.007 in EDM pit on the outer race):
 # no oracle for the size here (docs/validation.md reports it against the
 # seeded diameter); the fit runs and its diameter lies in its interval

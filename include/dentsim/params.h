@@ -96,6 +96,15 @@ void ds_params_write_ini(FILE *out);
  * the INI file; dents as an array).  Caller frees with free(). */
 char *ds_config_to_json(const ds_config *cfg);
 
+/* The inverse for one section: every key of `section` found in the JSON
+ * text's object "config".<section> (or <section> at the top; keys with
+ * their SI unit, as ds_config_to_json writes them) is applied to cfg with
+ * ds_config_set; keys absent are left as they are.  DS_ERR_INPUT, the
+ * message naming `label` and the key, for text that is not JSON or a value
+ * the key does not accept.  No re-validation (ds_config_validate). */
+int ds_config_set_from_json(ds_config *cfg, const char *json, const char *section,
+                            const char *label, ds_error *err);
+
 #ifdef __cplusplus
 }
 #endif

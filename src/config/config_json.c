@@ -88,3 +88,62 @@ char *ds_config_to_json(const ds_config *cfg)
     cJSON_Delete(root);
     return text;
 }
+
+/* One key of the JSON object as the text ds_config_set reads: SI numbers
+ * with their SI unit, null as the row's special word, switches and words
+ * as written.  False if the value is not one the row can take. */
+static bool value_text(const ds_param *p, const cJSON *v, char *buf, size_t n)
+{
+    if (cJSON_IsNull(v) && p->special) {
+        snprintf(buf, n, "%s", p->special);
+        return true;
+    }
+    if (cJSON_IsBool(v) && p->store == DS_STORE_BOOL) {
+        snprintf(buf, n, "%s", cJSON_IsTrue(v) ? "true" : "false");
+        return true;
+    }
+    if (cJSON_IsString(v) && (p->store == DS_STORE_ENUM || p->store == DS_STORE_NAME)) {
+        snprintf(buf, n, "%s", v->valuestring);
+        return true;
+    }
+    if (!cJSON_IsNumber(v))
+        return false;
+    if (p->store == DS_STORE_DOUBLE)
+        ds_units_format_si(v->valuedouble, p->kind, buf, n);
+    else
+        snprintf(buf, n, "%.17g", v->valuedouble);
+    return p->store == DS_STORE_DOUBLE || p->store == DS_STORE_INT || p->store == DS_STORE_ULONG;
+}
+
+int ds_config_set_from_json(ds_config *cfg, const char *json, const char *section,
+                            const char *label, ds_error *err)
+{
+    cJSON *root = cJSON_Parse(json);
+    if (!root)
+        return ds_error_set(err, DS_ERR_INPUT, "%s: not JSON", label);
+    const cJSON *cj = cJSON_GetObjectItemCaseSensitive(root, "config");
+    const cJSON *obj = cJSON_GetObjectItemCaseSensitive(cj ? cj : root, section);
+    int st = DS_OK;
+    for (size_t i = 0; obj && !st && i < ds_params_count; i++) {
+        const ds_param *p = &ds_params[i];
+        if (strcmp(p->section, section))
+            continue;
+        char key[96], text[96], assignment[200];
+        ds_names_with_unit(key, sizeof key, p->key, ds_units_si_name(p->kind));
+        const cJSON *v = cJSON_GetObjectItemCaseSensitive(obj, key);
+        if (!v)
+            continue;
+        if (!value_text(p, v, text, sizeof text)) {
+            st = ds_error_set(err, DS_ERR_INPUT, "%s: config.%s.%s is not a value of %s.%s",
+                              label, section, key, section, p->key);
+            break;
+        }
+        snprintf(assignment, sizeof assignment, "%s.%s=%s", section, p->key, text);
+        ds_error e;
+        st = ds_config_set(cfg, assignment, &e);
+        if (st)
+            ds_error_set(err, st, "%s: config.%s.%s: %s", label, section, key, e.message);
+    }
+    cJSON_Delete(root);
+    return st;
+}

@@ -1,0 +1,67 @@
+/* fit_config.c — the bearing `dentsim fit` models: the defaults, then, for
+ * a run directory, the bearing, model and operation its summary.json
+ * echoes (the recording's own model.type, geometry and load), then --set.
+ * The dent is not taken from the summary: its size is what is estimated,
+ * and its depth and shoulder stay assumptions (docs/model.md §14). */
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "dentsim/input_file.h"
+#include "dentsim/params.h"
+
+#define FIT_SUMMARY_MAX (16ull << 20)
+
+/* The whole of path as a NUL-terminated string (caller frees), or NULL
+ * with the reason in err. */
+static char *read_text(const char *path, ds_error *err)
+{
+    int fd;
+    uint64_t size;
+    if (ds_input_open(path, path, "a summary", FIT_SUMMARY_MAX, &fd, &size, err))
+        return NULL;
+    char *buf = malloc((size_t)size + 1);
+    size_t got = 0;
+    ssize_t r = 1;
+    while (buf && got < (size_t)size &&
+           ((r = read(fd, buf + got, (size_t)size - got)) > 0 || (r < 0 && errno == EINTR)))
+        got += r > 0 ? (size_t)r : 0;
+    close(fd);
+    if (!buf || r < 0) {
+        free(buf);
+        ds_error_set(err, buf ? DS_ERR_IO : DS_ERR_NOMEM, "cannot read %s", path);
+        return NULL;
+    }
+    buf[got] = '\0';
+    return buf;
+}
+
+int cli_fit_config(ds_config *cfg, const cli_opts *o, const char *file)
+{
+    static const char *const sections[] = {"bearing", "model", "operation"};
+    ds_error err;
+    int st = ds_config_load(cfg, NULL, NULL, 0, &err);
+    struct stat sb;
+    char path[4096];
+    if (!st && stat(file, &sb) == 0 && S_ISDIR(sb.st_mode) &&
+        snprintf(path, sizeof path, "%s/summary.json", file) < (int)sizeof path &&
+        access(path, F_OK) == 0) {
+        char *text = read_text(path, &err);
+        st = text ? DS_OK : err.status;
+        for (size_t i = 0; !st && i < sizeof sections / sizeof sections[0]; i++)
+            st = ds_config_set_from_json(cfg, text, sections[i], path, &err);
+        free(text);
+    }
+    for (int i = 0; !st && i < o->n_sets; i++)
+        st = ds_config_set(cfg, o->sets[i], &err);
+    if (!st)
+        st = ds_config_validate(cfg, &err);
+    if (st) {
+        fprintf(stderr, "dentsim fit: %s\n", err.message);
+        return ds_status_exit_code(st);
+    }
+    return 0;
+}
