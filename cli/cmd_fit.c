@@ -25,7 +25,7 @@ static void help(FILE *out)
             "from a recording, with an interval (docs/model.md §14):\n"
             "  the passages of the ball over the defect are cut at the fault period\n"
             "  (BPFO or BPFI, re-estimated within +-2 %%), aligned (slip) and averaged\n"
-            "  on the envelope of a band at least fs/4 wide (four are tried; the one\n"
+            "  on the envelope of a band about fs/4 wide or more (four are tried; the one\n"
             "  giving the narrowest interval is kept);\n"
             "  (a) the entry event and the exit impulse of the averaged passage, times\n"
             "      the ball's surface speed over the race, give a first length;\n"

@@ -1,11 +1,12 @@
 #!/usr/bin/python3
 """fit_validation.py — the sizing tables and figure of docs/validation.md.
 
-usage: examples/fit_validation.py [--quick] [DENTSIM] [WORK]
+usage: examples/fit_validation.py [--quick] [-jN] [DENTSIM] [WORK]
 
   DENTSIM  the program (default: $DENTSIM, else build/dentsim)
   WORK     scratch directory (default: ${TMPDIR:-/tmp}/dentsim-fit)
   --quick  a few cases only, print the table, write nothing
+  -jN      run N cases at a time (default 1); the results do not depend on it
 
 Simulated recordings (`dentsim run`, 2 s each, dents with the default
 shoulder: 1 um at 20 um outside the rim) with known diameters across
@@ -17,7 +18,7 @@ records of $DS_CWRU_DIR (default ../shared/data/cwru beside the checkout).
 Between <!-- generated:fit_sizing --> and <!-- end:fit_sizing --> of
 docs/validation.md the tables are replaced; the figure goes to
 docs/figures/fit_passage.png (committed, since the page shows it).
-Not run by ctest (about 5 minutes on one core); tests/test_fit.sh runs a
+Not run by ctest (about 10 minutes on one core); tests/test_fit.sh runs a
 few of these cases.
 """
 import json
@@ -26,11 +27,13 @@ import re
 import shutil
 import subprocess
 import sys
+from concurrent.futures import ThreadPoolExecutor
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DOC = os.path.join(ROOT, "docs", "validation.md")
 FIG = os.path.join(ROOT, "docs", "figures", "fit_passage.png")
-args = [a for a in sys.argv[1:] if not a.startswith("--")]
+args = [a for a in sys.argv[1:] if not a.startswith("-")]
+JOBS = max([int(a[2:]) for a in sys.argv[1:] if re.fullmatch(r"-j\d+", a)] or [1])
 QUICK = "--quick" in sys.argv
 DENTSIM = args[0] if args else os.environ.get("DENTSIM", os.path.join(ROOT, "build", "dentsim"))
 WORK = args[1] if len(args) > 1 else os.path.join(os.environ.get("TMPDIR", "/tmp"), "dentsim-fit")
@@ -71,12 +74,17 @@ def simulated_rows():
              for m in ("2dof", "5dof") for f in (12, 48) for s, n in CONDITIONS]
     if QUICK:
         cases = cases[::9]
-    for diam, race, model, rate, slip, snr in cases:
+
+    def one(case):
+        diam, race, model, rate, slip, snr = case
         name = f"{race}_{model}_{rate}k_{diam}mm_{slip}_{snr}"
         d = simulate(name, diam, race, model, rate, slip, snr)
         j = fit(d, ["--race", race, "--set", f"model.type={model}"])
-        rows.append((diam, race, model, rate, slip, snr, j, d))
         print(f"fit_validation: {name} done", file=sys.stderr)
+        return (diam, race, model, rate, slip, snr, j, d)
+
+    with ThreadPoolExecutor(max_workers=JOBS) as pool:
+        rows = list(pool.map(one, cases))
     return rows
 
 

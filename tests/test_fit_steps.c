@@ -4,6 +4,7 @@
  * floor; two impulses are found at their separation; a pulse train's period
  * is found from a nominal 0.4 % off. */
 #include <math.h>
+#include <stdbool.h>
 #include <stdlib.h>
 
 #include "check.h"
@@ -75,15 +76,85 @@ static void period_of_pulse_train(void)
     check_abs("period of a 100.37-sample pulse train from a nominal 100", got, P, 0.02);
     fit_passages fp;
     ds_error err;
-    int st = ds_fit_passages_cut(&fp, e, NULL, n, got, 8, &err);
+    int st = ds_fit_passages_cut(&fp, e, NULL, n, got, 1.0, 8, &err);
     check_int("passages cut", st, DS_OK);
     double np = (double)fp.n_pass, want = (double)n / P;
     check_true("about n/P passages", np + 3.0 >= want && np < want);
     ds_fit_passages_free(&fp);
-    st = ds_fit_passages_cut(&fp, e, NULL, 500, got, 8, &err);
+    st = ds_fit_passages_cut(&fp, e, NULL, 500, got, 1.0, 8, &err);
     check_int("5 periods: too few passages", st, DS_ERR_INPUT);
     check_contains("and says so", err.message, "at least 8");
     free(e);
+}
+
+/* Gaussian noise of unit variance (Box-Muller over a 64-bit LCG). */
+static double gauss(unsigned long long *state)
+{
+    double u[2];
+    for (int i = 0; i < 2; i++) {
+        *state = *state * 6364136223846793005ull + 1442695040888963407ull;
+        u[i] = ((double)(*state >> 11) + 0.5) / 9007199254740992.0;
+    }
+    return sqrt(-2.0 * log(u[0])) * cos(2 * M_PI * u[1]);
+}
+
+/* Passages of period 100 samples, each pulse displaced by a known lag of up
+ * to 4 samples (slip), every other passage without a pulse (the inner race
+ * out of the load zone), noise of 0.1 on a floor of 1: the passages with a
+ * pulse line up (their mean is the pulse, to the noise), and those without
+ * one are not aligned onto their own noise (no pulse-shaped bump: the
+ * template bias a hard best-lag choice makes). */
+static void alignment_of_jittered_passages(void)
+{
+    size_t n = 60000, P = 100;
+    double *e = malloc(n * sizeof *e);
+    unsigned long long rng = 7;
+    for (size_t i = 0; i < n; i++)
+        e[i] = 1.0 + 0.1 * gauss(&rng);
+    for (size_t k = 0; (k + 1) * P < n; k += 2) {
+        double lag = fmin(fmax(1.5 * gauss(&rng), -4.0), 4.0);
+        for (int j = -10; j <= 10; j++)
+            e[k * P + 50 + (size_t)j] += bump((double)j, lag, 2.0);
+    }
+    fit_passages fp;
+    ds_error err;
+    int st = ds_fit_passages_cut(&fp, e, NULL, n, (double)P, 1.0, 8, &err);
+    check_int("jittered passages cut", st, DS_OK);
+    /* passage k of fp is record passage first + k; first = 1 (the lag
+     * window must fit before it), so even record passages are odd rows */
+    double *strong = calloc(P, sizeof *strong), *weak = calloc(P, sizeof *weak);
+    size_t ns = 0, nw = 0;
+    for (size_t k = 0; k < fp.n_pass; k++) {
+        bool has = (k + 1) % 2 == 0;
+        for (size_t j = 0; j < P; j++)
+            (has ? strong : weak)[j] += fp.p[k * P + j];
+        has ? ns++ : nw++;
+    }
+    size_t jp = 0;
+    for (size_t j = 0; j < P; j++) {
+        strong[j] /= (double)ns, weak[j] /= (double)nw;
+        if (strong[j] > strong[jp])
+            jp = j;
+    }
+    double err_shape = 0.0, wpeak = 0.0, wrest = 0.0;
+    size_t nrest = 0;
+    for (size_t j = 0; j < P; j++) {
+        double d = (double)j - (double)jp;
+        err_shape = fmax(err_shape, fabs(strong[j] - 1.0 - bump(d, 0.0, 2.0)));
+        if (fabs(d) <= 2.0)
+            wpeak += weak[j] / 5.0;
+        else if (fabs(d) >= 20.0)
+            wrest += weak[j], nrest++;
+    }
+    wrest /= (double)nrest;
+    /* the noise of a mean over 300 passages is 0.1 / sqrt(300) = 0.006;
+     * whole-sample lags register the pulses to within half a sample, which
+     * against a bump of width 2 is up to 0.06 */
+    check_abs("aligned passages with a pulse: their mean is the pulse", err_shape, 0.0, 0.06);
+    check_abs("passages without one: no bump where the pulse is (3 noise sd)", wpeak - wrest, 0.0,
+              0.018);
+    ds_fit_passages_free(&fp);
+    free(strong), free(weak), free(e);
 }
 
 int main(void)
@@ -92,5 +163,6 @@ int main(void)
     misfit_recovers_shift_gain_floor();
     events_two_impulses();
     period_of_pulse_train();
+    alignment_of_jittered_passages();
     return check_summary();
 }

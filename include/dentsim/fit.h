@@ -8,14 +8,23 @@
  * 1/BPFI (inner race), and is re-estimated as the period in
  * [0.98 T_0, 1.02 T_0] whose fold of E has the largest variance (speed
  * errors, nominal rpm): steps of 1e-4 T_0, then of 1e-6 T_0 about the
- * best.  E is cut into passages of P = T f_s samples; each
- * passage is shifted by the integer lag (within +-6 % of P: slip jitter)
- * that best correlates it with the mean of all passages (over the quarter
- * period either side of the mean's peak), twice; the mean of the aligned
- * band-limited waveforms is taken, and its envelope (over the same band,
- * the passage taken as periodic) is the averaged passage A_j, j = 0..M-1,
- * M = round(P): averaging before the envelope removes noise that the
- * envelope's rectification would turn into a floor.
+ * best.  E is cut into passages of P = T f_s samples, passage k at
+ * floor(k P) + l, the lag l within +-6 % of P (slip jitter).  The lag is
+ * not chosen but weighted: 8 rounds of expectation-maximisation give each
+ * passage the posterior r_k(l) proportional to pi(l) exp(L_k(l) / (2 kappa
+ * sigma^2)), L_k(l) the energy of the passage's envelope (mean-free over
+ * the quarter period either side of the mean's peak) explained by its best
+ * positive multiple of the mean of the OTHER passages, sigma^2 the residual
+ * variance per sample, kappa = f_s / bandwidth the samples per independent
+ * noise sample, pi(l) the lags' distribution shared by all passages (mean
+ * of the r_k); the passage is the r_k-weighted mean of its cuts.  A strong
+ * passage is aligned as by its best lag; one carrying little signal (noise,
+ * the inner race out of the load zone) falls back on pi instead of locking
+ * onto its noise.  The mean of the weighted band-limited waveforms is
+ * taken, and its envelope (over the same band, the passage taken as
+ * periodic) is the averaged passage A_j, j = 0..M-1, M = round(P):
+ * averaging before the envelope removes noise that the envelope's
+ * rectification would turn into a floor.
  *
  * Stage (a), the events.  The significant peaks of A are its local maxima
  * above b + 0.3 (max A - b), b the median of A, within half a period either
@@ -59,10 +68,11 @@
  * [0, 1/4], [1/8, 3/8], [1/4, 1/2], [0, 3/8], [1/8, 1/2] times f_s whose
  * envelope folded at T_0 has the largest contrast (std/mean of the fold);
  * the whole fit (passages, both stages, interval) is then made in the given
- * band, else in each of [0, 1/4], [1/8, 3/8], [1/4, 1/2], [1/8, 1/2] times
- * f_s (at least f_s/4 wide: the envelope resolves times of about
- * 1/bandwidth), and the band of the narrowest relative interval
- * (high - low)/D is kept.  Model runs are kept by diameter across the bands.
+ * band, else in each of [1/32, 1/4], [1/8, 3/8], [1/4, 1/2], [1/8, 1/2]
+ * times f_s (about f_s/4 wide or more: the envelope resolves times of about
+ * 1/bandwidth; none reaches below f_s/32, where the structure's slow modes
+ * respond to the neighbouring passages, which slip moves), and the band of
+ * the narrowest relative interval (high - low)/D is kept.  Model runs are kept by diameter across the bands.
  *
  * Units: SI, lengths in m, times in s, rates in Hz.  Threads: ds_fit_run
  * holds no shared state; calls may run side by side.

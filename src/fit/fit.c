@@ -23,7 +23,7 @@
 #define FIT_COHERENT 1
 
 /* The bands the fit is tried in, times f_s (dentsim/fit.h). */
-static const double fit_bands[][2] = {{0.0, 0.25}, {0.125, 0.375}, {0.25, 0.5}, {0.125, 0.5}};
+static const double fit_bands[][2] = {{0.03125, 0.25}, {0.125, 0.375}, {0.25, 0.5}, {0.125, 0.5}};
 
 /* The simulated trial diameters and their model passages. */
 typedef struct trials {
@@ -370,8 +370,8 @@ static int fit_in_band(ds_fit_result *r, const double *x, size_t n, double P, fi
         st = ds_band_envelope(env, wave, x, n, fs, r->band_hz[0], r->band_hz[1], err);
     fit_passages fp = {0};
     if (!st)
-        st = ds_fit_passages_cut(&fp, env, FIT_COHERENT ? wave : NULL, n, P, FIT_MIN_PASSAGES,
-                                 err);
+        st = ds_fit_passages_cut(&fp, env, FIT_COHERENT ? wave : NULL, n, P,
+                                 ds_fit_noise_kappa(fs, r->band_hz), FIT_MIN_PASSAGES, err);
     free(env);
     if (!st) {
         r->passages = fp.n_pass;

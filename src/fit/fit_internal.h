@@ -2,9 +2,12 @@
  *
  * An envelope record is cut into passages of m = round(P) samples, P the
  * fault period in samples (not an integer); passage k starts near k P,
- * shifted by its own lag so that the passages line up (slip).  Invariant of
- * fit_passages: row k of p holds m consecutive envelope samples, all inside
- * the record; n_pass >= 1. */
+ * within lags of +-6 % of P (slip), and is the mean of its cuts at those
+ * lags weighted by their posterior (passage.c).  Invariant of
+ * fit_passages: row k of p is a weighted mean (weights >= 0, sum 1) of m
+ * consecutive envelope samples cut inside the record, row k of w the same
+ * mean of the waveform; n_pass >= 1.
+ */
 #ifndef DS_FIT_INTERNAL_H
 #define DS_FIT_INTERNAL_H
 
@@ -29,12 +32,22 @@ typedef struct fit_passages {
 void ds_fit_fold(const double *env, size_t n, double P, double *sum, size_t *cnt, size_t bins);
 double ds_fit_refine_period(const double *env, size_t n, double p0);
 
-/* Cut env[n] into aligned passages of period P samples (lags within
- * +-6 % of P, two rounds of alignment on the mean), and wave[n] (the
- * band-limited waveform whose envelope env is; may be NULL) at the same
- * lags.  DS_ERR_INPUT if fewer than min_pass passages fit. */
+/* Cut env[n] into aligned passages of period P samples, and wave[n] (the
+ * band-limited waveform whose envelope env is; may be NULL) alike: each row
+ * the mean of the passage's cuts at lags within +-6 % of P weighted by the
+ * lags' posterior (dentsim/fit.h, passage.c), kappa the samples per
+ * independent noise sample of env.  DS_ERR_INPUT if fewer than min_pass
+ * passages fit. */
 int ds_fit_passages_cut(fit_passages *fp, const double *env, const double *wave, size_t n,
-                        double P, size_t min_pass, ds_error *err);
+                        double P, double kappa, size_t min_pass, ds_error *err);
+
+/* Samples per independent sample of an envelope over band (Hz) at fs:
+ * fs / (band width), the envelope's correlation time 1/width. */
+static inline double ds_fit_noise_kappa(double fs, const double band[2])
+{
+    double bw = band[1] - band[0];
+    return bw > 0.0 && fs > bw ? fs / bw : 1.0;
+}
 
 /* The averaged passage out[m] of rows pick[0..count-1] (NULL: all): the
  * envelope over band of the mean waveform when fp holds the waveform, else

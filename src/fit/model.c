@@ -151,7 +151,7 @@ int ds_fit_model_passage(fit_model *fm, double D, double *b, ds_error *err)
     fit_passages fp = {0};
     if (!st && n > 2 * skip)
         st = ds_fit_passages_cut(&fp, env + skip, fm->coherent ? wave + skip : NULL, n - 2 * skip,
-                                 fm->P, 1, err);
+                                 fm->P, ds_fit_noise_kappa(fm->fs, fm->band), 1, err);
     else if (!st)
         st = ds_error_set(err, DS_ERR_NUMERIC, "fit: the model run is too short");
     if (!st && fp.m != fm->m)

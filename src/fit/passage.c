@@ -3,6 +3,7 @@
 #include "fit/fit_internal.h"
 
 #include <math.h>
+#include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -75,56 +76,164 @@ double ds_fit_refine_period(const double *env, size_t n, double p0)
     return best;
 }
 
-/* Correlation of env[start + j] with the mean-free template t[j], j < m. */
-static double corr(const double *env, size_t start, const double *t, size_t m)
+/* The lags' posterior (dentsim/fit.h): passage k lies at lag l with weight
+ * r_k(l) proportional to pi(l) exp(L_k(l) / (2 kappa sigma^2)),
+ *     L_k(l) = max(0, <x_k(l), t_k>)^2 / <t_k, t_k>,
+ * over the focus region R (a quarter period either side of the mean's
+ * peak), x_k(l) the passage's envelope cut at start_k + l and t_k the mean
+ * of the OTHER passages, both mean-free over R; L_k is the fraction of x's
+ * energy its best positive multiple of t_k explains, so a passage weak in
+ * the load zone is neither rejected nor trusted.  sigma^2 is the residual
+ * variance per sample of the passages at their best lags, kappa the
+ * samples per independent noise sample, pi(l) the lags' distribution shared
+ * by all passages (what slip does, docs/model.md §8.3), re-estimated as the
+ * mean of the r_k. */
+typedef struct lag_em {
+    size_t m, np, nl; /* samples a passage, passages, lags (2 w + 1) */
+    long w;
+    double kappa;
+    double *pi;   /* nl */
+    double *L;    /* np x nl, L_k(l); -inf where the cut leaves the record */
+    double *r;    /* np x nl, weights */
+    double *mean; /* m */
+    double *t;    /* m, t_k over R, 0 elsewhere */
+} lag_em;
+
+static bool in_focus(size_t j, size_t jp, size_t m)
 {
-    double s = 0.0;
+    size_t d = j > jp ? j - jp : jp - j;
+    return 4 * d <= m;
+}
+
+/* t_k of passage row `own` (the leave-one-out mean, mean-free over R) into
+ * e->t; returns <t_k, t_k> and the samples of R in *nr. */
+static double loo_template(lag_em *e, const double *own, size_t jp, size_t *nr)
+{
+    size_t m = e->m;
+    double others = e->np > 1 ? (double)(e->np - 1) : 1.0, mu = 0.0, tt = 0.0;
+    *nr = 0;
     for (size_t j = 0; j < m; j++)
-        s += env[start + j] * t[j];
-    return s;
-}
-
-/* The template t[m] made mean-free and cut to the quarter period either side
- * of its peak: the quiet rest of a passage would add only noise to the
- * correlation. */
-static void focus(double *t, size_t m)
-{
-    double mu = 0.0;
-    size_t jp = 0;
-    for (size_t j = 0; j < m; j++) {
-        mu += t[j] / (double)m;
-        if (t[j] > t[jp])
-            jp = j;
-    }
-    for (size_t j = 0; j < m; j++) {
-        size_t d = j > jp ? j - jp : jp - j;
-        t[j] = 4 * d <= m ? t[j] - mu : 0.0;
-    }
-}
-
-/* One round: rows re-cut at the lag that best matches the template t. */
-static void align_round(fit_passages *fp, const double *env, size_t n, const long *start,
-                        long *chosen, long w, const double *t)
-{
-    size_t m = fp->m;
-    for (size_t k = 0; k < fp->n_pass; k++) {
-        long best = start[k];
-        double cb = -INFINITY;
-        for (long l = -w; l <= w; l++) {
-            long s = start[k] + l;
-            if (s < 0 || (size_t)s + m > n)
-                continue;
-            double c = corr(env, (size_t)s, t, m);
-            if (c > cb)
-                cb = c, best = s;
+        if (in_focus(j, jp, m)) {
+            e->t[j] = (e->mean[j] * (double)e->np - (e->np > 1 ? own[j] : 0.0)) / others;
+            mu += e->t[j];
+            ++*nr;
         }
-        memcpy(fp->p + k * m, env + best, m * sizeof *env);
-        chosen[k] = best;
+    mu /= (double)*nr;
+    for (size_t j = 0; j < m; j++) {
+        e->t[j] = in_focus(j, jp, m) ? e->t[j] - mu : 0.0;
+        tt += e->t[j] * e->t[j];
     }
+    return tt;
+}
+
+/* L_k(l) of every passage into e->L; returns sigma^2. */
+static double lag_scores(lag_em *e, const fit_passages *fp, const double *env, size_t n,
+                         const long *start)
+{
+    size_t m = e->m, jp = 0;
+    for (size_t j = 0; j < m; j++)
+        if (e->mean[j] > e->mean[jp])
+            jp = j;
+    double resid = 0.0;
+    size_t count = 0;
+    for (size_t k = 0; k < e->np; k++) {
+        size_t nr;
+        double tt = loo_template(e, fp->p + k * m, jp, &nr), best = -INFINITY, rb = 0.0;
+        for (size_t li = 0; li < e->nl; li++) {
+            long s = start[k] + (long)li - e->w;
+            double *L = &e->L[k * e->nl + li];
+            if (s < 0 || (size_t)s + m > n) {
+                *L = -INFINITY;
+                continue;
+            }
+            const double *x = env + s;
+            double xm = 0.0, xx = 0.0, xt = 0.0;
+            for (size_t j = 0; j < m; j++)
+                if (in_focus(j, jp, m))
+                    xm += x[j], xx += x[j] * x[j], xt += x[j] * e->t[j];
+            xx -= xm * xm / (double)nr;
+            *L = xt > 0.0 && tt > 0.0 ? xt * xt / tt : 0.0;
+            if (*L > best)
+                best = *L, rb = xx - *L;
+        }
+        resid += rb;
+        count += nr;
+    }
+    return resid / (double)count;
+}
+
+/* The weights r from L, pi and sigma^2; pi re-estimated. */
+static void lag_weights(lag_em *e, double sigma2)
+{
+    double scale = 1.0 / (2.0 * e->kappa * fmax(sigma2, 1e-300));
+    double *pi_new = e->mean; /* free until the rows are re-cut */
+    memset(pi_new, 0, e->nl * sizeof *pi_new);
+    for (size_t k = 0; k < e->np; k++) {
+        double *L = e->L + k * e->nl, *r = e->r + k * e->nl, top = -INFINITY, z = 0.0;
+        for (size_t li = 0; li < e->nl; li++)
+            top = fmax(top, L[li]);
+        for (size_t li = 0; li < e->nl; li++) {
+            r[li] = isfinite(L[li]) && e->pi[li] > 0.0 ? e->pi[li] * exp(scale * (L[li] - top))
+                                                       : 0.0;
+            z += r[li];
+        }
+        for (size_t li = 0; li < e->nl; li++) {
+            r[li] /= z;
+            pi_new[li] += r[li] / (double)e->np;
+        }
+    }
+    memcpy(e->pi, pi_new, e->nl * sizeof *pi_new);
+}
+
+/* Row k of rows[] = sum_l r_k(l) src[start_k + l ...] (weights below 1e-9
+ * dropped: they change nothing a double holds). */
+static void lag_rows(const lag_em *e, double *rows, const double *src, const long *start)
+{
+    size_t m = e->m;
+    for (size_t k = 0; k < e->np; k++) {
+        double *row = rows + k * m;
+        memset(row, 0, m * sizeof *row);
+        for (size_t li = 0; li < e->nl; li++) {
+            double q = e->r[k * e->nl + li];
+            if (q < 1e-9)
+                continue;
+            const double *x = src + (start[k] + (long)li - e->w);
+            for (size_t j = 0; j < m; j++)
+                row[j] += q * x[j];
+        }
+    }
+}
+
+#define FIT_EM_ROUNDS 8 /* EM rounds: pi and the weights settle in 3-5 */
+
+static void mean_rows(const double *rows, size_t m, const size_t *pick, size_t count, double *out);
+
+/* Align fp's rows (cut at start[], lags within +-w) by FIT_EM_ROUNDS of EM. */
+static int align(fit_passages *fp, const double *env, const double *wave, size_t n,
+                 const long *start, long w, double kappa)
+{
+    lag_em e = {fp->m, fp->n_pass, (size_t)(2 * w + 1), w, kappa, NULL, NULL, NULL, NULL, NULL};
+    e.pi = malloc(e.nl * sizeof *e.pi);
+    e.L = malloc(e.np * e.nl * sizeof *e.L);
+    e.r = malloc(e.np * e.nl * sizeof *e.r);
+    e.mean = malloc((e.m > e.nl ? e.m : e.nl) * sizeof *e.mean);
+    e.t = malloc(e.m * sizeof *e.t);
+    int st = e.pi && e.L && e.r && e.mean && e.t ? DS_OK : DS_ERR_NOMEM;
+    for (size_t l = 0; !st && l < e.nl; l++)
+        e.pi[l] = 1.0 / (double)e.nl;
+    for (int round = 0; !st && round < FIT_EM_ROUNDS; round++) {
+        mean_rows(fp->p, e.m, NULL, e.np, e.mean);
+        lag_weights(&e, lag_scores(&e, fp, env, n, start));
+        lag_rows(&e, fp->p, env, start);
+    }
+    if (!st && wave)
+        lag_rows(&e, fp->w, wave, start);
+    free(e.pi), free(e.L), free(e.r), free(e.mean), free(e.t);
+    return st;
 }
 
 int ds_fit_passages_cut(fit_passages *fp, const double *env, const double *wave, size_t n,
-                        double P, size_t min_pass, ds_error *err)
+                        double P, double kappa, size_t min_pass, ds_error *err)
 {
     memset(fp, 0, sizeof *fp);
     size_t m = (size_t)lround(P);
@@ -140,12 +249,11 @@ int ds_fit_passages_cut(fit_passages *fp, const double *env, const double *wave,
         return ds_error_set(err, DS_ERR_INPUT,
                             "fit: the record holds %zu whole fault periods of %.1f samples; "
                             "at least %zu are needed", count, P, min_pass);
-    long *start = malloc(2 * count * sizeof *start), *chosen = start + count;
-    double *t = malloc(m * sizeof *t);
+    long *start = malloc(count * sizeof *start);
     fp->p = malloc(count * m * sizeof *fp->p);
     fp->w = wave ? malloc(count * m * sizeof *fp->w) : NULL;
-    if (!start || !t || !fp->p || (wave && !fp->w)) {
-        free(start), free(t), free(fp->p), free(fp->w);
+    if (!start || !fp->p || (wave && !fp->w)) {
+        free(start), free(fp->p), free(fp->w);
         fp->p = fp->w = NULL;
         return ds_error_set(err, DS_ERR_NOMEM, "fit: out of memory for %zu passages", count);
     }
@@ -155,15 +263,12 @@ int ds_fit_passages_cut(fit_passages *fp, const double *env, const double *wave,
         start[k] = (long)floor((double)(first + k) * P);
         memcpy(fp->p + k * m, env + start[k], m * sizeof *env);
     }
-    for (int round = 0; round < 2; round++) {
-        ds_fit_passages_mean(fp, NULL, count, t);
-        focus(t, m);
-        align_round(fp, env, n, start, chosen, w, t);
-    }
-    for (size_t k = 0; wave && k < count; k++)
-        memcpy(fp->w + k * m, wave + chosen[k], m * sizeof *wave);
+    int st = align(fp, env, wave, n, start, w, kappa);
     free(start);
-    free(t);
+    if (st) {
+        ds_fit_passages_free(fp);
+        return ds_error_set(err, DS_ERR_NOMEM, "fit: out of memory for %zu passages", count);
+    }
     return DS_OK;
 }
 
