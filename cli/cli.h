@@ -69,10 +69,11 @@ int cli_begin(cli_opts *o, ds_config *cfg, int argc, char **argv, const char *cm
  * error and returns its exit status (2 for bad input) on failure, 0 on success. */
 int cli_load_config(ds_config *cfg, const cli_opts *o);
 /* dentsim fit's bearing: defaults, then the bearing, model and operation
- * sections of `file`'s summary.json when `file` is a run directory, then
- * o's --set overrides, validated (cli/fit_config.c).  0 or the exit
- * status, the reason printed. */
-int cli_fit_config(ds_config *cfg, const cli_opts *o, const char *file);
+ * sections of `file`'s summary.json when `file` is a run directory, and
+ * its output.channel (or `column`, the --var/--channel the recording is
+ * read with, when not NULL), then o's --set overrides, validated
+ * (cli/fit_config.c).  0 or the exit status, the reason printed. */
+int cli_fit_config(ds_config *cfg, const cli_opts *o, const char *file, const char *column);
 
 /* Print "dentsim CMD: message" to stderr; returns the exit status. */
 int cli_fail(const char *cmd, const ds_error *err);

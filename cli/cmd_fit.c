@@ -203,6 +203,7 @@ static char *result_json(const fit_args *a, const ds_config *cfg, const ds_fit_r
     cJSON_AddNumberToObject(j, "misfit", r->misfit);
     cJSON_AddNumberToObject(j, "simulations", r->simulations);
     cJSON_AddStringToObject(j, "model", cfg->model.type);
+    cJSON_AddStringToObject(j, "channel", ds_channel_name((int)cfg->output.channel));
     cJSON_AddNumberToObject(j, "assumed_depth_m", r->depth);
     cJSON_AddNumberToObject(j, "assumed_shoulder_height_m", r->shoulder_height);
     cJSON_AddNumberToObject(j, "rpm", ds_rad_s_to_rpm(cfg->operation.speed));
@@ -257,7 +258,7 @@ static int run(int argc, char **argv)
         return 2;
     }
     ds_config cfg;
-    int rc = cli_fit_config(&cfg, &a.o, a.file);
+    int rc = cli_fit_config(&cfg, &a.o, a.file, a.rec.var ? a.rec.var : a.rec.channel);
     if (rc)
         return rc;
     ds_error err;

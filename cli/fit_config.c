@@ -1,6 +1,8 @@
 /* fit_config.c — the bearing `dentsim fit` models: the defaults, then, for
  * a run directory, the bearing, model and operation its summary.json
- * echoes (the recording's own model.type, geometry and load), then --set.
+ * echoes (the recording's own model.type, geometry and load) and the
+ * channel the recording is read from (its output.channel, or the column
+ * --channel/--var names), then --set.
  * The dent is not taken from the summary: its size is what is estimated,
  * and its depth and shoulder stay assumptions (docs/model.md §14). */
 #include <errno.h>
@@ -8,6 +10,8 @@
 #include <stdlib.h>
 #include <sys/stat.h>
 #include <unistd.h>
+
+#include <cjson/cJSON.h>
 
 #include "cli.h"
 #include "dentsim/input_file.h"
@@ -39,7 +43,26 @@ static char *read_text(const char *path, ds_error *err)
     return buf;
 }
 
-int cli_fit_config(ds_config *cfg, const cli_opts *o, const char *file)
+/* output.channel = the column the recording reader takes from a run
+ * directory: `column` when given, else the summary's config.output.channel
+ * (the reader's rule, src/output/recording_dir.c), so the model is the
+ * recorded signal's. */
+static int set_channel(ds_config *cfg, const char *text, const char *column, ds_error *err)
+{
+    cJSON *j = column ? NULL : cJSON_Parse(text);
+    const cJSON *out = cJSON_GetObjectItemCaseSensitive(
+        cJSON_GetObjectItemCaseSensitive(j, "config"), "output");
+    const cJSON *chan = cJSON_GetObjectItemCaseSensitive(out, "channel");
+    const char *name = column ? column : cJSON_IsString(chan) ? chan->valuestring : NULL;
+    char set[96];
+    int st = DS_OK;
+    if (name && snprintf(set, sizeof set, "output.channel=%s", name) < (int)sizeof set)
+        st = ds_config_set(cfg, set, err);
+    cJSON_Delete(j);
+    return st;
+}
+
+int cli_fit_config(ds_config *cfg, const cli_opts *o, const char *file, const char *column)
 {
     static const char *const sections[] = {"bearing", "model", "operation"};
     ds_error err;
@@ -53,6 +76,8 @@ int cli_fit_config(ds_config *cfg, const cli_opts *o, const char *file)
         st = text ? DS_OK : err.status;
         for (size_t i = 0; !st && i < sizeof sections / sizeof sections[0]; i++)
             st = ds_config_set_from_json(cfg, text, sections[i], path, &err);
+        if (!st)
+            st = set_channel(cfg, text, column, &err);
         free(text);
     }
     for (int i = 0; !st && i < o->n_sets; i++)

@@ -85,6 +85,18 @@ import math; Z, d, D, rpm = 8, 6.746, 28.5, 1797
 print(1 / (Z / 2 * rpm / 60 * (1 - d / D)))")" 1e-9 \
   && ok "run directory: its bearing (6203, 8 balls) sets the fault period $(cat "$W/t0") s" \
   || fail "run directory's bearing: $(cat "$W/err") period $(cat "$W/t0" 2>/dev/null)"
+# a run directory recorded on ay: the model is read on ay too (the oracle for
+# the size: the summary's dent.diameter), unless --channel names another column
+"$DENTSIM" run --no-plots -o "$W/ay" --set output.channel=ay --set simulation.duration=1s >/dev/null 2>&1
+"$DENTSIM" fit "$W/ay" --race outer --json > "$W/ay.json" 2>"$W/err" \
+  && [ "$(json_get "$W/ay.json" "j['channel']")" = ay ] \
+  && close "$(json_get "$W/ay.json" "j['diameter_m']")" \
+       "$(json_get "$W/ay/summary.json" "j['config']['dents'][0]['diameter_m']")" 0.10 \
+  && ok "run directory on ay: modelled on ay, diameter within 10 % of its dent's" \
+  || fail "run directory on ay: $(cat "$W/err") $(json_get "$W/ay.json" "(j.get('channel'), j.get('diameter_m'))")"
+"$DENTSIM" fit "$W/ay" --race outer --channel ax --json > "$W/ax.json" 2>"$W/err" \
+  && [ "$(json_get "$W/ax.json" "j['channel']")" = ax ] && ok "--channel ax of that run directory: modelled on ax" \
+  || fail "--channel ax on a run directory: $(cat "$W/err")"
 "$DENTSIM" fit "$W/inner_5dof_12k_2mm" --race inner --set model.type=2dof --json > "$W/over.json" 2>"$W/err" \
   && [ "$(json_get "$W/over.json" "j['model']")" = 2dof ] && ok "--set model.type overrides the run directory's" \
   || fail "--set over the run directory: $(cat "$W/err")"
