@@ -84,8 +84,17 @@ static void check_windows(const char *what, const ds_analysis *a)
     const ds_fault_line *i2 = &a->faults.family[DS_FAULT_BPFI].harmonic[1];
     snprintf(name, sizeof name, "%s: 2 BPFI is ambiguous (shared with 3 BPFO)", what);
     check_true(name, i2->ambiguous && i2->shared_family == DS_FAULT_BPFO && i2->shared_order == 3);
-    snprintf(name, sizeof name, "%s: 3 BPFO is ambiguous (shared with 2 BPFI)", what);
-    check_true(name, b3->ambiguous && b3->shared_family == DS_FAULT_BPFI && b3->shared_order == 2);
+    /* 3 BPFO's window is about its own fitted factor (within +-0.5 % of
+     * the common one), so it holds 2 BPFI at the common factor only when
+     * the fitted BPFO factor leaves it there: on a record with BPFO lines
+     * it does; on the baseline, whose fitted factors follow the noise of
+     * the band, the test is the rule itself, computed here. */
+    double k = a->faults.speed_factor, i2k = 2.0 * a->freqs.bpfi_hz * k;
+    bool holds = i2k >= b3->window_lo_hz && i2k <= b3->window_hi_hz;
+    snprintf(name, sizeof name, "%s: 3 BPFO is ambiguous (shared with 2 BPFI) iff its window "
+             "holds 2 BPFI (%s)", what, holds ? "it does" : "it does not");
+    check_true(name, b3->ambiguous == holds &&
+                         (!holds || (b3->shared_family == DS_FAULT_BPFI && b3->shared_order == 2)));
 }
 
 /* Envelope analysis of rec with the kurtogram's band (opt NULL) or a given one. */

@@ -91,6 +91,17 @@ int ds_band_envelope(double *env, double *band, const double *x, size_t n, doubl
 /* ---- fast kurtogram ------------------------------------------------------ */
 
 #define DS_KURTOGRAM_MAX_LEVEL 12
+
+/* The kurtogram's piece, samples: a record of n > DS_KURTOGRAM_PIECE
+ * samples is cut into P = ceil(n / DS_KURTOGRAM_PIECE) pieces of this
+ * length, piece p from sample floor(p (n - DS_KURTOGRAM_PIECE) / (P - 1))
+ * (the pieces cover the record and overlap by less than a piece between
+ * them); each piece is transformed on its own, a band's complex envelope
+ * c is taken within it, and K = <|c|^4>/<|c|^2>^2 - 2 is formed from the
+ * moments averaged over the pieces.  A shorter record is one piece.
+ * Transforms of this length fit a core's cache (1 MiB a complex array);
+ * docs/model.md section 10. */
+#define DS_KURTOGRAM_PIECE 65536
 #define DS_KURTOGRAM_MAX_ROWS (2 * DS_KURTOGRAM_MAX_LEVEL)
 
 typedef struct ds_kurtogram_options {

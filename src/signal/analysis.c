@@ -49,20 +49,22 @@ static double min_bandwidth(const ds_analysis_options *opt, const ds_frequencies
     return DS_FAULT_HARMONICS * top + 2.0 * f->shaft_hz;
 }
 
-static int choose_band(ds_analysis *a, ds_fft_work *w, const fftw_complex *X, size_t n,
-                       const ds_frequencies *f, const ds_analysis_options *opt, ds_error *err)
+/* The band of x[n] (X its DFT or NULL: kurtogram.c transforms it by pieces). */
+static int choose_band(ds_analysis *a, ds_fft_work *w, const double *x, const fftw_complex *X,
+                       size_t n, const ds_frequencies *f, const ds_analysis_options *opt,
+                       ds_error *err)
 {
     if (opt && (opt->band_lo_hz > 0.0 || opt->band_hi_hz > 0.0)) {
         a->band_lo_hz = opt->band_lo_hz;
         a->band_hi_hz = opt->band_hi_hz;
         a->band_level = -1.0;
-        return ds_band_kurtosis_from_dft(w, X, n, a->fs, a->band_lo_hz, a->band_hi_hz,
-                                         &a->band_kurtosis, err);
+        return ds_band_kurtosis_from_record(w, x, X, n, a->fs, a->band_lo_hz, a->band_hi_hz,
+                                            &a->band_kurtosis, err);
     }
     ds_kurtogram_options ko = {opt ? opt->kurtogram_levels : 0, min_bandwidth(opt, f),
                              DS_BAND_MIN_POWER_SHARE};
     ds_kurtogram kg;
-    int st = ds_kurtogram_from_dft(&kg, w, X, n, a->fs, &ko, err);
+    int st = ds_kurtogram_from_record(&kg, w, x, X, n, a->fs, &ko, err);
     if (st)
         return st;
     a->band_from_kurtogram = true;
@@ -93,13 +95,9 @@ static int record_dft(ds_fft_work *w, const double *x, size_t n, fftw_complex **
 int ds_analysis_band(ds_analysis *a, const double *x, size_t n, const ds_frequencies *freqs,
                      const ds_analysis_options *opt, ds_error *err)
 {
-    ds_fft_work w;
-    fftw_complex *X;
-    int st = record_dft(&w, x, n, &X, err);
-    if (st)
-        return st;
-    st = choose_band(a, &w, X, n, freqs, opt, err);
-    fftw_free(X);
+    ds_fft_work w; /* no DFT of the whole window: the kurtogram works by pieces */
+    ds_fft_work_init(&w);
+    int st = choose_band(a, &w, x, NULL, n, freqs, opt, err);
     ds_fft_work_free(&w);
     return st;
 }
@@ -114,7 +112,7 @@ int ds_analysis_whole(ds_analysis *a, const double *x, size_t n, const ds_freque
         return st;
     st = ds_spectrum_from_dft(&a->spectrum, X, n, a->fs, err);
     if (!st)
-        st = choose_band(a, &w, X, n, freqs, opt, err);
+        st = choose_band(a, &w, x, X, n, freqs, opt, err);
     if (!st)
         st = ds_envelope_from_dft(&a->envelope, &w, X, n, a->fs, a->band_lo_hz, a->band_hi_hz,
                                   err);

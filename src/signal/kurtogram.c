@@ -132,35 +132,6 @@ static void envelope_moments(const fftw_complex *c, size_t m, double *s2, double
  * points, the record's own length. */
 static size_t first_bin(size_t a) { return a == 0 ? 1 : a; }
 
-/* Spectral kurtosis of bins [a, b) of the DFT X (2(b - first_bin(a)) - 1 <=
- * bb->m); NaN for a band of no energy. */
-static int band_kurtosis(band_buffer *bb, const fftw_complex *X, size_t a, size_t b, double *K,
-                         double *power, ds_error *err)
-{
-    a = first_bin(a);
-    if (b <= a) {
-        *K = NAN;
-        *power = 0.0;
-        return DS_OK;
-    }
-    buffer_load(bb, X, a, b);
-    size_t m = bb->m;
-    int st = ds_fft_c2c(bb->w, m, FFTW_BACKWARD, bb->w->a, bb->w->b, err);
-    if (st)
-        return st;
-    double s2, s4;
-    envelope_moments(bb->w->b, m, &s2, &s4);
-    *power = s2 / (double)m; /* Parseval: the sum of |X|^2 over the band */
-    if (!(s2 > 0.0)) {
-        *K = NAN;
-        return DS_OK;
-    }
-    s2 /= (double)m;
-    s4 /= (double)m;
-    *K = s4 / (s2 * s2) - 2.0;
-    return DS_OK;
-}
-
 /* Bins [a, b) of band i of `bands`: f in [i W, (i+1) W), W = fs/(2 bands);
  * the last band also takes the Nyquist bin. */
 static void band_bins(size_t nb, size_t n, int bands, int i, size_t *a, size_t *b)
@@ -174,7 +145,9 @@ static void band_bins(size_t nb, size_t n, int bands, int i, size_t *a, size_t *
 
 size_t ds_kurtogram_work_length(size_t n)
 {
-    return band_length(n / 2, n); /* row 0: the half spectrum from bin 1 */
+    size_t Lp = n < DS_KURTOGRAM_PIECE ? n : DS_KURTOGRAM_PIECE;
+    size_t need = band_length(Lp / 2, Lp); /* row 0: a piece's half spectrum from bin 1 */
+    return need > Lp ? need : Lp;
 }
 
 static int check_input(size_t n, double fs, ds_error *err)
@@ -195,54 +168,168 @@ void ds_kurtogram_free(ds_kurtogram *kg)
     memset(kg, 0, sizeof *kg);
 }
 
-/* Compute every band of row r into the kurtogram; update the best band. */
-static int kurtogram_row(ds_kurtogram *kg, band_buffer *bb, const fftw_complex *X, size_t n,
-                         int r, const ds_kurtogram_options *opt, ds_error *err)
+/* <|c|^2> and <|c|^4> of the envelope of bins [a, b) of the piece's DFT X
+ * (2(b - first_bin(a)) - 1 <= bb->m) into *e2, *e4; 0 for a band of no
+ * bins.  *e2 is also the band's power, the sum of |X|^2 over its bins
+ * (Parseval). */
+static int band_moments(band_buffer *bb, const fftw_complex *X, size_t a, size_t b, double *e2,
+                        double *e4, ds_error *err)
 {
-    double min_bw = opt->min_bandwidth_hz, min_share = opt->min_power_share;
-    size_t nb = n / 2 + 1;
-    int bands = kg->bands[r];
-    double width = kg->fs / (2.0 * bands);
-    double *row = kg->kurtosis + kg->offset[r];
-    for (int i = 0; i < bands; i++)
-        row[i] = NAN;
-    if (width < min_bw && r > 0)
+    a = first_bin(a);
+    *e2 = *e4 = 0.0;
+    if (b <= a)
         return DS_OK;
-    size_t widest = 0;
-    for (int i = 0; i < bands; i++) {
-        size_t a, b;
-        band_bins(nb, n, bands, i, &a, &b);
-        a = first_bin(a);
-        if (b > a && b - a > widest)
-            widest = b - a;
+    buffer_load(bb, X, a, b);
+    size_t m = bb->m;
+    int st = ds_fft_c2c(bb->w, m, FFTW_BACKWARD, bb->w->a, bb->w->b, err);
+    if (st)
+        return st;
+    double s2, s4;
+    envelope_moments(bb->w->b, m, &s2, &s4);
+    *e2 = s2 / (double)m;
+    *e4 = s4 / (double)m;
+    return DS_OK;
+}
+
+/* K = <|c|^4>/<|c|^2>^2 - 2 from the sums over `pieces` pieces of equal
+ * length of each piece's moments; NaN for a band of no energy. */
+static double sk_of_sums(double e2, double e4, size_t pieces)
+{
+    if (!(e2 > 0.0))
+        return NAN;
+    double m2 = e2 / (double)pieces, m4 = e4 / (double)pieces;
+    return m4 / (m2 * m2) - 2.0;
+}
+
+/* The pieces of a record of n samples (see the file comment): P pieces of
+ * Lp = min(n, DS_KURTOGRAM_PIECE) samples, piece p from sample
+ * floor(p (n - Lp) / (P - 1)). */
+static size_t piece_length(size_t n) { return n < DS_KURTOGRAM_PIECE ? n : DS_KURTOGRAM_PIECE; }
+static size_t piece_count(size_t n)
+{
+    return n <= DS_KURTOGRAM_PIECE ? 1 : (n + DS_KURTOGRAM_PIECE - 1) / DS_KURTOGRAM_PIECE;
+}
+static size_t piece_start(size_t n, size_t p, size_t pieces)
+{
+    return pieces < 2 ? 0 : p * (n - DS_KURTOGRAM_PIECE) / (pieces - 1);
+}
+
+/* What is done with the DFT X[Lp] of each piece. */
+typedef int (*piece_fn)(void *ctx, band_buffer *bb, const fftw_complex *X, size_t Lp,
+                        ds_error *err);
+
+/* Call fn on the DFT of every piece of x[n], in order, with one band buffer
+ * (sized for the half spectrum of a piece) kept across the pieces.  X, the
+ * DFT of the whole x (or NULL), serves a record of one piece.  The pieces'
+ * DFTs: the piece copied into w->b (free between the bands), transformed
+ * into one array of Lp points reused for every piece. */
+static int for_each_piece(ds_fft_work *w, const double *x, const fftw_complex *X, size_t n,
+                          piece_fn fn, void *ctx, ds_error *err)
+{
+    size_t Lp = piece_length(n), pieces = piece_count(n);
+    size_t need = band_length(Lp / 2, Lp);
+    int st = ds_fft_work_reserve(w, need > Lp ? need : Lp, err);
+    if (st)
+        return st;
+    band_buffer bb;
+    st = buffer_init(&bb, w, Lp / 2, Lp, err);
+    if (st)
+        return st;
+    if (pieces == 1 && X)
+        return fn(ctx, &bb, X, Lp, err);
+    fftw_complex *Xp = ds_fft_alloc(Lp);
+    if (!Xp)
+        return ds_error_set(err, DS_ERR_NOMEM, "kurtogram: piece of %zu samples: out of memory",
+                            Lp);
+    for (size_t p = 0; p < pieces && st == DS_OK; p++) {
+        const double *xp = x + piece_start(n, p, pieces);
+        for (size_t k = 0; k < Lp; k++) {
+            w->b[k][0] = xp[k];
+            w->b[k][1] = 0.0;
+        }
+        st = ds_fft_c2c(w, Lp, FFTW_FORWARD, w->b, Xp, err);
+        if (!st)
+            st = fn(ctx, &bb, Xp, Lp, err);
     }
-    buffer_use(bb, widest);
+    fftw_free(Xp);
+    return st;
+}
+
+/* The kurtogram's sums over the pieces: e2[j], e4[j] for kurtosis[j]. */
+typedef struct kurtogram_sums {
+    ds_kurtogram *kg;
+    const ds_kurtogram_options *opt;
+    double *e2, *e4;
+} kurtogram_sums;
+
+/* Whether row r is a candidate at all (row 0 always is). */
+static bool row_wanted(const ds_kurtogram *kg, int r, const ds_kurtogram_options *opt)
+{
+    return r == 0 || kg->fs / (2.0 * kg->bands[r]) >= opt->min_bandwidth_hz;
+}
+
+/* Add one piece's band moments, every band of every wanted row, to the sums. */
+static int kurtogram_piece(void *ctx, band_buffer *bb, const fftw_complex *X, size_t Lp,
+                           ds_error *err)
+{
+    kurtogram_sums *ks = ctx;
+    ds_kurtogram *kg = ks->kg;
+    size_t nb = Lp / 2 + 1;
     int st = DS_OK;
-    for (int i = 0; i < bands && st == DS_OK; i++) {
-        size_t a, b;
-        band_bins(nb, n, bands, i, &a, &b);
-        if (b <= a)
+    for (int r = 0; r < kg->rows && st == DS_OK; r++) {
+        if (!row_wanted(kg, r, ks->opt))
             continue;
-        double power;
-        st = band_kurtosis(bb, X, a, b, &row[i], &power, err);
-        if (r == 0)
-            kg->power = power; /* row 0's one band is the whole spectrum */
-        double share = kg->power > 0.0 ? power / kg->power : 0.0;
-        if (r > 0 && share < min_share)
-            row[i] = NAN; /* too little of the power to be evidence */
-        /* Strictly larger: on a tie the wider (earlier) band wins. */
-        if (st == DS_OK && isfinite(row[i]) &&
-            (kg->best_row < 0 || row[i] > kg->best_kurtosis)) {
-            kg->best_power_share = share;
-            kg->best_row = r;
-            kg->best_index = i;
-            kg->best_level = kg->level[r];
-            kg->best_kurtosis = row[i];
-            kg->best_lo_hz = i * width;
-            kg->best_hi_hz = (i + 1) * width;
+        int bands = kg->bands[r];
+        size_t widest = 0;
+        for (int i = 0; i < bands; i++) {
+            size_t a, b;
+            band_bins(nb, Lp, bands, i, &a, &b);
+            a = first_bin(a);
+            if (b > a && b - a > widest)
+                widest = b - a;
+        }
+        buffer_use(bb, widest);
+        for (int i = 0; i < bands && st == DS_OK; i++) {
+            size_t a, b, j = kg->offset[r] + (size_t)i;
+            double e2, e4;
+            band_bins(nb, Lp, bands, i, &a, &b);
+            st = band_moments(bb, X, a, b, &e2, &e4, err);
+            ks->e2[j] += e2;
+            ks->e4[j] += e4;
         }
     }
     return st;
+}
+
+/* The kurtosis of every band from the sums over `pieces` pieces, the power
+ * floor, and the best band. */
+static void kurtogram_select(kurtogram_sums *ks, size_t pieces)
+{
+    ds_kurtogram *kg = ks->kg;
+    double min_share = ks->opt->min_power_share;
+    kg->power = ks->e2[0]; /* row 0's one band is the whole spectrum */
+    for (int r = 0; r < kg->rows; r++) {
+        int bands = kg->bands[r];
+        double width = kg->fs / (2.0 * bands);
+        for (int i = 0; i < bands; i++) {
+            size_t j = kg->offset[r] + (size_t)i;
+            double *K = &kg->kurtosis[j];
+            *K = row_wanted(kg, r, ks->opt) ? sk_of_sums(ks->e2[j], ks->e4[j], pieces) : NAN;
+            double share = kg->power > 0.0 ? ks->e2[j] / kg->power : 0.0;
+            if (r > 0 && share < min_share)
+                *K = NAN; /* too little of the power to be evidence */
+            /* Strictly larger: on a tie the wider (earlier) band wins. */
+            if (isfinite(*K) && (kg->best_row < 0 || *K > kg->best_kurtosis)) {
+                kg->best_power_share = share;
+                kg->best_row = r;
+                kg->best_index = i;
+                kg->best_level = kg->level[r];
+                kg->best_kurtosis = *K;
+                kg->best_lo_hz = i * width;
+                kg->best_hi_hz = (i + 1) * width;
+            }
+        }
+    }
 }
 
 /* Rows 1, 2, 3, 4, 6, ... 2^K bands with their level labels; returns the
@@ -267,8 +354,9 @@ static size_t layout(ds_kurtogram *kg, int levels)
     return total;
 }
 
-int ds_kurtogram_from_dft(ds_kurtogram *kg, ds_fft_work *w, const fftw_complex *X, size_t n,
-                          double fs, const ds_kurtogram_options *opt, ds_error *err)
+int ds_kurtogram_from_record(ds_kurtogram *kg, ds_fft_work *w, const double *x,
+                             const fftw_complex *X, size_t n, double fs,
+                             const ds_kurtogram_options *opt, ds_error *err)
 {
     memset(kg, 0, sizeof *kg);
     ds_kurtogram_options o = opt ? *opt : (ds_kurtogram_options){0};
@@ -279,19 +367,26 @@ int ds_kurtogram_from_dft(ds_kurtogram *kg, ds_fft_work *w, const fftw_complex *
     if (levels > DS_KURTOGRAM_MAX_LEVEL || (opt && opt->levels < 0))
         return ds_error_set(err, DS_ERR_INPUT, "kurtogram: %d levels; accepted 1 to %d",
                             opt ? opt->levels : levels, DS_KURTOGRAM_MAX_LEVEL);
-    /* Levels whose bands would hold fewer than 4 bins carry no information. */
-    while (levels > 1 && (double)n / (double)(2u << levels) < 4.0)
+    /* Levels whose bands would hold fewer than 4 bins of a piece carry no
+     * information. */
+    size_t Lp = piece_length(n);
+    while (levels > 1 && (double)Lp / (double)(2u << levels) < 4.0)
         levels--;
-    kg->kurtosis = ds_malloc(layout(kg, levels) * sizeof *kg->kurtosis);
-    if (!kg->kurtosis)
+    size_t total = layout(kg, levels);
+    kg->kurtosis = ds_malloc(total * sizeof *kg->kurtosis);
+    double *sums = ds_calloc(2 * total, sizeof *sums);
+    if (!kg->kurtosis || !sums) {
+        free(sums);
+        ds_kurtogram_free(kg);
         return ds_error_set(err, DS_ERR_NOMEM, "kurtogram: out of memory");
+    }
     kg->fs = fs;
     kg->best_row = -1;
-    /* Row 0's single band, the whole half spectrum, is the widest. */
-    band_buffer bb;
-    st = buffer_init(&bb, w, n / 2, n, err);
-    for (int r = 0; r < kg->rows && st == DS_OK; r++)
-        st = kurtogram_row(kg, &bb, X, n, r, &o, err);
+    kurtogram_sums ks = {kg, &o, sums, sums + total};
+    st = for_each_piece(w, x, X, n, kurtogram_piece, &ks, err);
+    if (st == DS_OK)
+        kurtogram_select(&ks, piece_count(n));
+    free(sums);
     if (st == DS_OK && kg->best_row < 0)
         st = ds_error_set(err, DS_ERR_NUMERIC, "kurtogram: the signal has no energy in any band");
     if (st)
@@ -308,36 +403,66 @@ int ds_kurtogram_compute(ds_kurtogram *kg, const double *x, size_t n, double fs,
         return st;
     ds_fft_work w;
     ds_fft_work_init(&w);
-    fftw_complex *X = NULL;
-    st = ds_fft_work_reserve(&w, ds_kurtogram_work_length(n), err);
-    if (!st)
-        st = ds_fft_real_forward(&w, x, n, "kurtogram", &X, err);
-    if (!st)
-        st = ds_kurtogram_from_dft(kg, &w, X, n, fs, opt, err);
-    fftw_free(X);
+    st = ds_kurtogram_from_record(kg, &w, x, NULL, n, fs, opt, err);
     ds_fft_work_free(&w);
     return st;
 }
 
-int ds_band_kurtosis_from_dft(ds_fft_work *w, const fftw_complex *X, size_t n, double fs,
-                              double lo_hz, double hi_hz, double *kurtosis, ds_error *err)
+/* A given band's sums over the pieces. */
+typedef struct band_sums {
+    double lo_hz, hi_hz, fs;
+    double e2, e4;
+} band_sums;
+
+/* Bins [*a, *b) of the piece's DFT of Lp points in [lo_hz, hi_hz]; DS_ERR_INPUT
+ * if none. */
+static int given_band_bins(const band_sums *bs, size_t Lp, size_t *a, size_t *b, ds_error *err)
+{
+    double df = bs->fs / (double)Lp;
+    size_t nb = Lp / 2 + 1;
+    double fa = ceil(bs->lo_hz / df), fb = floor(bs->hi_hz / df) + 1.0;
+    if (fb > (double)nb)
+        fb = (double)nb;
+    if (!(bs->lo_hz >= 0.0) || !(bs->hi_hz > bs->lo_hz) || fb <= fa)
+        return ds_error_set(err, DS_ERR_INPUT,
+                            "band %g:%g Hz holds no frequency bin (0 <= lo < hi <= %g Hz)",
+                            bs->lo_hz, bs->hi_hz, bs->fs / 2.0);
+    *a = (size_t)fa;
+    *b = (size_t)fb;
+    return DS_OK;
+}
+
+static int band_piece(void *ctx, band_buffer *bb, const fftw_complex *X, size_t Lp,
+                      ds_error *err)
+{
+    band_sums *bs = ctx;
+    size_t a, b;
+    int st = given_band_bins(bs, Lp, &a, &b, err);
+    if (st)
+        return st;
+    buffer_use(bb, b - first_bin(a));
+    double e2, e4;
+    st = band_moments(bb, X, a, b, &e2, &e4, err);
+    bs->e2 += e2;
+    bs->e4 += e4;
+    return st;
+}
+
+int ds_band_kurtosis_from_record(ds_fft_work *w, const double *x, const fftw_complex *X,
+                                 size_t n, double fs, double lo_hz, double hi_hz,
+                                 double *kurtosis, ds_error *err)
 {
     int st = check_input(n, fs, err);
     if (st)
         return st;
-    double df = fs / (double)n;
-    size_t nb = n / 2 + 1;
-    double a = ceil(lo_hz / df), b = floor(hi_hz / df) + 1.0;
-    if (b > (double)nb)
-        b = (double)nb;
-    if (!(lo_hz >= 0.0) || !(hi_hz > lo_hz) || b <= a)
-        return ds_error_set(err, DS_ERR_INPUT,
-                            "band %g:%g Hz holds no frequency bin (0 <= lo < hi <= %g Hz)",
-                            lo_hz, hi_hz, fs / 2.0);
-    band_buffer bb;
-    st = buffer_init(&bb, w, (size_t)(b - a), n, err);
-    double power;
-    return st ? st : band_kurtosis(&bb, X, (size_t)a, (size_t)b, kurtosis, &power, err);
+    band_sums bs = {lo_hz, hi_hz, fs, 0.0, 0.0};
+    size_t a, b;
+    st = given_band_bins(&bs, piece_length(n), &a, &b, err); /* before any transform */
+    if (!st)
+        st = for_each_piece(w, x, X, n, band_piece, &bs, err);
+    if (!st)
+        *kurtosis = sk_of_sums(bs.e2, bs.e4, piece_count(n));
+    return st;
 }
 
 int ds_band_kurtosis(const double *x, size_t n, double fs, double lo_hz, double hi_hz,
@@ -348,11 +473,7 @@ int ds_band_kurtosis(const double *x, size_t n, double fs, double lo_hz, double 
         return st;
     ds_fft_work w;
     ds_fft_work_init(&w);
-    fftw_complex *X;
-    st = ds_fft_real_forward(&w, x, n, "kurtogram", &X, err);
-    if (!st)
-        st = ds_band_kurtosis_from_dft(&w, X, n, fs, lo_hz, hi_hz, kurtosis, err);
-    fftw_free(X);
+    st = ds_band_kurtosis_from_record(&w, x, NULL, n, fs, lo_hz, hi_hz, kurtosis, err);
     ds_fft_work_free(&w);
     return st;
 }

@@ -57,13 +57,18 @@ int ds_envelope_from_dft(ds_spectrum *s, ds_fft_work *w, const fftw_complex *X, 
  * uses, so that a caller can reserve once for every step. */
 size_t ds_kurtogram_work_length(size_t n);
 
-/* ds_kurtogram_compute of the record whose DFT is X[n]. */
-int ds_kurtogram_from_dft(ds_kurtogram *kg, ds_fft_work *w, const fftw_complex *X, size_t n,
-                          double fs, const ds_kurtogram_options *opt, ds_error *err);
+/* ds_kurtogram_compute of the record x[n] with the caller's work set; X, the
+ * DFT of x (or NULL), spares the transform of a record of one piece
+ * (n <= DS_KURTOGRAM_PIECE); longer records are transformed piece by piece
+ * whatever X. */
+int ds_kurtogram_from_record(ds_kurtogram *kg, ds_fft_work *w, const double *x,
+                             const fftw_complex *X, size_t n, double fs,
+                             const ds_kurtogram_options *opt, ds_error *err);
 
-/* ds_band_kurtosis of the record whose DFT is X[n]. */
-int ds_band_kurtosis_from_dft(ds_fft_work *w, const fftw_complex *X, size_t n, double fs,
-                              double lo_hz, double hi_hz, double *kurtosis, ds_error *err);
+/* ds_band_kurtosis of x[n] with the caller's work set, X as above. */
+int ds_band_kurtosis_from_record(ds_fft_work *w, const double *x, const fftw_complex *X,
+                                 size_t n, double fs, double lo_hz, double hi_hz,
+                                 double *kurtosis, ds_error *err);
 
 /* ---- steps of an analysis (analysis.c), called by the analyser ---- */
 
