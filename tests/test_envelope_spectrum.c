@@ -10,11 +10,17 @@
  *  - the same bursts under a tone 30 times their peak: the kurtogram finds
  *    them (a band without the tone, holding less than the bursts' own share
  *    of the power, 6e-5, and the share GSL's FFT gives), unless candidates
- *    must hold 1 % of the power (DS_BAND_MIN_POWER_SHARE). */
+ *    must hold 1 % of the power (DS_BAND_MIN_POWER_SHARE);
+ *  - a record of three kurtogram pieces (DS_KURTOGRAM_PIECE): the band
+ *    kurtosis, the kurtogram's best band and its power share against the
+ *    estimator over pieces that signal.h states, computed here with GSL's
+ *    radix-2 FFT (bins taken to index 0, a power-of-two envelope length of
+ *    its own). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 
+#include <gsl/gsl_fft_complex.h>
 #include <gsl/gsl_fft_real.h>
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
@@ -286,10 +292,86 @@ static void test_power_floor(void)
     free(x);
 }
 
+/* The pieced estimator of dentsim/signal.h over bins [a, b) (a >= 1) of
+ * each piece, by GSL: *sk = P sum e4 / (sum e2)^2 - 2 with e2, e4 a piece's
+ * mean |c|^2, |c|^4; *share = sum of the band's |X|^2 over the pieces
+ * against that of bins 1 .. L/2. */
+static void pieced_oracle(const double *x, size_t n, size_t a, size_t b, double *sk,
+                          double *share)
+{
+    const size_t L = DS_KURTOGRAM_PIECE, P = (n + L - 1) / L;
+    size_t m = 1;
+    while (m < 2 * (b - a))
+        m *= 2;
+    double *X = malloc(2 * L * sizeof *X), *c = malloc(2 * m * sizeof *c);
+    double e2 = 0.0, e4 = 0.0, band = 0.0, all = 0.0;
+    for (size_t p = 0; p < P; p++) {
+        size_t start = p * (n - L) / (P - 1);
+        for (size_t k = 0; k < L; k++) {
+            X[2 * k] = x[start + k];
+            X[2 * k + 1] = 0.0;
+        }
+        gsl_fft_complex_radix2_forward(X, 1, L);
+        for (size_t j = 1; j <= L / 2; j++)
+            all += X[2 * j] * X[2 * j] + X[2 * j + 1] * X[2 * j + 1];
+        for (size_t k = 0; k < 2 * m; k++)
+            c[k] = 0.0;
+        for (size_t j = a; j < b; j++) {
+            c[2 * (j - a)] = X[2 * j];
+            c[2 * (j - a) + 1] = X[2 * j + 1];
+            band += X[2 * j] * X[2 * j] + X[2 * j + 1] * X[2 * j + 1];
+        }
+        gsl_fft_complex_radix2_backward(c, 1, m);
+        double s2 = 0.0, s4 = 0.0;
+        for (size_t k = 0; k < m; k++) {
+            double e = c[2 * k] * c[2 * k] + c[2 * k + 1] * c[2 * k + 1];
+            s2 += e;
+            s4 += e * e;
+        }
+        e2 += s2 / (double)m;
+        e4 += s4 / (double)m;
+    }
+    *sk = (double)P * e4 / (e2 * e2) - 2.0;
+    *share = band / all;
+    free(X);
+    free(c);
+}
+
+static void test_pieces(void)
+{
+    const size_t L = DS_KURTOGRAM_PIECE, n = 2 * L + L / 3; /* 3 pieces, overlapping */
+    double *x = bursts(n, 0.3, 0.0, 11), df = FS / (double)L, sk, share;
+    ds_error err;
+    double K;
+    check_int("band kurtosis of a record of 3 pieces succeeds",
+              ds_band_kurtosis(x, n, FS, 2000.0, 4000.0, &K, &err), DS_OK);
+    pieced_oracle(x, n, (size_t)ceil(2000.0 / df), (size_t)floor(4000.0 / df) + 1, &sk, &share);
+    printf("      2-4 kHz over 3 pieces: K = %.6f, GSL %.6f\n", K, sk);
+    check_rel("  its K is the pieced estimator's (GSL)", K, sk, 1e-9);
+    check_true("  the bursts are impulsive there", K > 1.0);
+    ds_kurtogram kg;
+    ds_kurtogram_options o = {6, 0.0, DS_BAND_MIN_POWER_SHARE};
+    check_int("kurtogram of a record of 3 pieces succeeds",
+              ds_kurtogram_compute(&kg, x, n, FS, &o, &err), DS_OK);
+    int bands = kg.bands[kg.best_row], i = kg.best_index;
+    double per = (double)L / (2.0 * bands);
+    size_t a = (size_t)ceil(i * per), b = i + 1 == bands ? L / 2 + 1 : (size_t)ceil((i + 1) * per);
+    pieced_oracle(x, n, a ? a : 1, b, &sk, &share);
+    printf("      best band %g-%g Hz, K = %.6f (GSL %.6f), share %.4f (GSL %.4f)\n",
+           kg.best_lo_hz, kg.best_hi_hz, kg.best_kurtosis, sk, kg.best_power_share, share);
+    check_true("  its band holds the 3 kHz resonance",
+               kg.best_lo_hz <= F_RES && F_RES <= kg.best_hi_hz);
+    check_rel("  its K is the pieced estimator's (GSL)", kg.best_kurtosis, sk, 1e-9);
+    check_rel("  its power share is the pieced one (GSL)", kg.best_power_share, share, 1e-9);
+    ds_kurtogram_free(&kg);
+    free(x);
+}
+
 int main(void)
 {
     test_am();
     test_bursts();
     test_power_floor();
+    test_pieces();
     return check_summary();
 }
