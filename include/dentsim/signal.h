@@ -138,10 +138,12 @@ typedef struct ds_kurtogram {
     double best_hi_hz;
     double best_kurtosis; /* its spectral kurtosis, 1 */
     double best_power_share; /* its share of the record's power, 1 */
-    double power;       /* the record's power, sum of |X_k|^2 over bins 1.., (units)^2 */
+    double power;       /* the record's power, sum of |X_k|^2 over bins 1.. (each
+                           piece's DFT, summed over the pieces), (units)^2 */
 } ds_kurtogram;
 
-/* Fast kurtogram of x (the mean is removed first).  opt may be NULL
+/* Fast kurtogram of x (the mean is removed first), by pieces of
+ * DS_KURTOGRAM_PIECE samples when x is longer.  opt may be NULL
  * (defaults).  On success kg owns an array freed by ds_kurtogram_free;
  * the largest K wins, a tie goes to the wider band. */
 int ds_kurtogram_compute(ds_kurtogram *kg, const double *x, size_t n, double fs,
@@ -149,7 +151,8 @@ int ds_kurtogram_compute(ds_kurtogram *kg, const double *x, size_t n, double fs,
 void ds_kurtogram_free(ds_kurtogram *kg);
 
 /* Spectral kurtosis K = <|c|^4>/<|c|^2>^2 - 2 of the complex envelope of x in
- * [lo_hz, hi_hz] (same estimator as the kurtogram), for a band given by hand. */
+ * [lo_hz, hi_hz] (same estimator as the kurtogram, by the same pieces), for a
+ * band given by hand. */
 int ds_band_kurtosis(const double *x, size_t n, double fs, double lo_hz, double hi_hz,
                      double *kurtosis, ds_error *err);
 
@@ -391,8 +394,9 @@ int ds_analysis_run_with_stats(ds_analysis *a, const double *x, size_t n, double
  * the window and the segment, not by the record (docs/model.md section 10):
  *  - statistics: streamed moments (dentsim/moments.h);
  *  - the envelope band: the kurtogram of the first window_s of the record
- *    (the whole record if shorter), held until then; its DFT and the
- *    kurtogram's buffers are freed once the band is chosen;
+ *    (the whole record if shorter), held until then, by pieces of
+ *    DS_KURTOGRAM_PIECE samples; the kurtogram's buffers are freed once
+ *    the band is chosen;
  *  - both spectra: Welch averages over segments of L = round(segment_s fs)
  *    samples, hop = floor(L (1 - overlap)) apart (the window's segments are
  *    processed from the held samples once the band is known, later ones as

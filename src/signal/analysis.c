@@ -76,8 +76,8 @@ static int choose_band(ds_analysis *a, ds_fft_work *w, const double *x, const ff
     return DS_OK;
 }
 
-/* The DFT of x[n] and a work set reserved for every step on it (the
- * kurtogram's buffer is the largest).  On failure both are released. */
+/* The DFT of x[n] and a work set reserved for every step on it (n points,
+ * or the kurtogram's buffer of a one-piece record if longer).  On failure both are released. */
 static int record_dft(ds_fft_work *w, const double *x, size_t n, fftw_complex **X,
                       ds_error *err)
 {

@@ -5,17 +5,17 @@
  *
  * Two phases.  Until the band is known the samples are held (`win`, at most
  * W of them).  When the window is full — or at the end of a shorter record
- * — the band is chosen from the held samples (one DFT of the window, freed
- * afterwards), the window's segments are processed, and the samples after
+ * — the band is chosen from the held samples (the kurtogram by pieces of
+ * the window, its buffers freed afterwards), the window's segments are processed, and the samples after
  * its last segment start move into the segment buffer; from then on a
  * segment is processed whenever the buffer holds L samples, and the last
  * L - hop of them stay for the next one.  Invariants: phase 1: nwin <= W,
  * seg unused; phase 2: win freed, nseg < L samples buffered, they are the
  * record from the next segment's start.
  *
- * Memory: the window phase holds W samples, their DFT and the kurtogram's
- * two scratch arrays (8 + 16 + 2 x 16 bytes a sample, rounded up to a power
- * of two); the segment phase L samples, X and two scratch arrays (8 + 3 x 16
+ * Memory: the window phase holds W samples (8 bytes each) and, while the
+ * band is chosen, the kurtogram's three arrays of a piece (16 bytes a point,
+ * DS_KURTOGRAM_PIECE points each); the segment phase L samples, X and two scratch arrays (8 + 3 x 16
  * bytes a sample) and the two Welch sums (8 bytes a bin each).
  *
  * A segment costs three transforms of L points: its DFT X (which gives the

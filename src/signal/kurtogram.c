@@ -16,7 +16,17 @@
  * length when that is enough (see band_length).
  *
  * The record's mean is removed by leaving out bin 0, which is zero in the
- * DFT of x - mean (every other bin is the same as in the DFT of x). */
+ * DFT of x - mean (every other bin is the same as in the DFT of x).
+ *
+ * Pieces (DS_KURTOGRAM_PIECE, dentsim/signal.h): a record longer than a
+ * piece is cut into pieces of equal length Lp that cover it; each is
+ * transformed on its own and its bands masked within it (the masking is
+ * circular in the piece, as it is in the record for one piece), and each
+ * band's <|c|^2>, <|c|^4> are summed over the pieces; K and the power
+ * share come from the sums (pieces of one length have comparable moments).
+ * The arrays of a piece, 1 MiB each, stay in cache, where the transforms
+ * of a 480 000-sample window ran out of it at 2-4.5 G instructions a
+ * second (bench/README.md). */
 #include "signal/signal_internal.h"
 
 #include <math.h>

@@ -1,11 +1,13 @@
 /* signal_internal.h — internal: the steps of an analysis (src/signal/)
- * that share one forward DFT of a record (or of a segment, or of the
- * kurtogram's window) and one ds_fft_work (plans and scratch, fft.h).
+ * that share one forward DFT of a record (or of a segment) and one
+ * ds_fft_work (plans and scratch, fft.h).
  *
  * The whole-record analysis transforms its record x once, X = DFT(x) (all n
  * bins), and hands X to the amplitude spectrum (the Hann window is applied in the
- * frequency domain), the kurtogram (bin 0 left out: the DFT of x - mean) and
- * the envelope (masking).  The public functions of dentsim/signal.h are
+ * frequency domain), the kurtogram (bin 0 left out: the DFT of x - mean; a
+ * record longer than DS_KURTOGRAM_PIECE is transformed again by pieces) and
+ * the envelope (masking).  The kurtogram's window is not transformed whole:
+ * kurtogram.c transforms its pieces.  The public functions of dentsim/signal.h are
  * these with a DFT and a work set of their own.  X is only read; the
  * scratch arrays of w belong to the step running and hold nothing between
  * steps. */
