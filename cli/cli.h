@@ -86,6 +86,15 @@ int cli_fail(const char *cmd, const ds_error *err);
 int cli_recording_option(const char *cmd, const char *opt, const char *val,
                          ds_recording_options *rec, double *rpm, double band[2]);
 
+/* A command's own options that take a value (cli_parse's extra-option
+ * hook): when argv[*i] is one of names[0..n-1], parse(ctx, opt, value) gets
+ * argv[*i + 1] and *i moves past it.  Returns 1 when taken, 0 when argv[*i]
+ * is not one of them, -1 after "dentsim CMD: missing value for ..." or
+ * when parse fails (parse prints its own reason). */
+int cli_valued_option(const char *cmd, const char *const *names, size_t n,
+                      int (*parse)(void *ctx, const char *opt, const char *val), void *ctx,
+                      int argc, char **argv, int *i);
+
 
 /* Stop on SIGINT and SIGTERM: the returned flag (the CLI's only
  * process-wide state) is set by the handler, which keeps errno; with

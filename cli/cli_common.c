@@ -197,3 +197,24 @@ int cli_recording_option(const char *cmd, const char *opt, const char *val,
     }
     return 1;
 }
+
+int cli_valued_option(const char *cmd, const char *const *names, size_t n,
+                      int (*parse)(void *ctx, const char *opt, const char *val), void *ctx,
+                      int argc, char **argv, int *i)
+{
+    const char *s = argv[*i];
+    size_t k = 0;
+    while (k < n && strcmp(s, names[k]))
+        k++;
+    if (k == n)
+        return 0;
+    if (*i + 1 >= argc) {
+        fprintf(stderr, "dentsim %s: missing value for '%s' (see dentsim %s --help)\n", cmd, s,
+                cmd);
+        return -1;
+    }
+    if (parse(ctx, s, argv[*i + 1]))
+        return -1;
+    ++*i;
+    return 1;
+}

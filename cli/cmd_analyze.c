@@ -80,8 +80,9 @@ static int usage_error(const char *msg, const char *arg)
 }
 
 /* One analyze-specific option with its value at argv[*i + 1]. */
-static int parse_valued(analyze_args *a, const char *opt, const char *val)
+static int parse_valued(void *ctx, const char *opt, const char *val)
 {
+    analyze_args *a = ctx;
     char *end;
     int taken = cli_recording_option("analyze", opt, val, &a->rec, &a->rpm, a->band);
     if (taken)
@@ -104,20 +105,8 @@ static int analyze_option(void *ctx, int argc, char **argv, int *i)
 {
     static const char *const valued[] = {"--var",  "--channel", "--fs",      "--rpm",
                                           "--band", "--levels",  "--baseline"};
-    const char *s = argv[*i];
-    bool known = false;
-    for (size_t k = 0; k < sizeof valued / sizeof valued[0]; k++)
-        known = known || !strcmp(s, valued[k]);
-    if (!known)
-        return 0;
-    if (*i + 1 >= argc) {
-        usage_error("missing value for", s);
-        return -1;
-    }
-    if (parse_valued(ctx, s, argv[*i + 1]))
-        return -1;
-    ++*i;
-    return 1;
+    return cli_valued_option("analyze", valued, sizeof valued / sizeof valued[0], parse_valued, ctx,
+                             argc, argv, i);
 }
 
 static int parse_args(analyze_args *a, int argc, char **argv)

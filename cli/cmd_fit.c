@@ -68,8 +68,9 @@ static int usage_error(const char *msg, const char *arg)
     return 2;
 }
 
-static int parse_valued(fit_args *a, const char *opt, const char *val)
+static int parse_valued(void *ctx, const char *opt, const char *val)
 {
+    fit_args *a = ctx;
     int taken = cli_recording_option("fit", opt, val, &a->rec, &a->rpm, a->band);
     if (taken)
         return taken == 1 ? 0 : taken;
@@ -94,20 +95,8 @@ static int fit_option(void *ctx, int argc, char **argv, int *i)
 {
     static const char *const valued[] = {"--var",  "--channel", "--fs",  "--rpm",
                                           "--race", "--shape",   "--band"};
-    const char *s = argv[*i];
-    bool known = false;
-    for (size_t k = 0; k < sizeof valued / sizeof valued[0]; k++)
-        known = known || !strcmp(s, valued[k]);
-    if (!known)
-        return 0;
-    if (*i + 1 >= argc) {
-        usage_error("missing value for", s);
-        return -1;
-    }
-    if (parse_valued(ctx, s, argv[*i + 1]))
-        return -1;
-    ++*i;
-    return 1;
+    return cli_valued_option("fit", valued, sizeof valued / sizeof valued[0], parse_valued, ctx,
+                             argc, argv, i);
 }
 
 /* The shaft speed: --rpm, else the file's, else the configuration's. */

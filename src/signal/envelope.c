@@ -6,17 +6,16 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* w->a = |z|^2 - mean (imaginary parts 0), where z is the analytic signal
- * of the record whose DFT is X[n], limited to bins [jlo, jhi]:
- * positive-frequency bins doubled, DC (if in band) kept once, everything
- * else zero. */
-static int squared_envelope(ds_fft_work *w, const fftw_complex *X, size_t n, size_t jlo,
-                            size_t jhi, ds_error *err)
+/* w->b = n z, where z is the analytic signal of the record whose DFT is
+ * X[n], limited to bins [jlo, jhi]: positive-frequency bins doubled, DC (if
+ * in band) kept once, everything else zero (the inverse DFT unscaled). */
+static int analytic_band(ds_fft_work *w, const fftw_complex *X, size_t n, size_t jlo,
+                         size_t jhi, ds_error *err)
 {
     int st = ds_fft_work_reserve(w, n, err);
     if (st)
         return st;
-    fftw_complex *Z = w->a, *z = w->b;
+    fftw_complex *Z = w->a;
     memset(Z, 0, n * sizeof *Z);
     for (size_t j = jlo; j <= jhi; j++) {
         /* Nyquist (even n) and DC are their own conjugates: not doubled. */
@@ -24,9 +23,17 @@ static int squared_envelope(ds_fft_work *w, const fftw_complex *X, size_t n, siz
         Z[j][0] = c * X[j][0];
         Z[j][1] = c * X[j][1];
     }
-    st = ds_fft_c2c(w, n, FFTW_BACKWARD, Z, z, err);
+    return ds_fft_c2c(w, n, FFTW_BACKWARD, Z, w->b, err);
+}
+
+/* w->a = |z|^2 - mean (imaginary parts 0), z as analytic_band's. */
+static int squared_envelope(ds_fft_work *w, const fftw_complex *X, size_t n, size_t jlo,
+                            size_t jhi, ds_error *err)
+{
+    int st = analytic_band(w, X, n, jlo, jhi, err);
     if (st)
         return st;
+    const fftw_complex *z = w->b;
     fftw_complex *env = w->a; /* Z is no longer needed */
     double mean = 0.0, scale = 1.0 / ((double)n * (double)n);
     for (size_t k = 0; k < n; k++) {
@@ -114,17 +121,10 @@ int ds_band_envelope(double *env, double *band, const double *x, size_t n, doubl
     fftw_complex *X;
     st = ds_fft_real_forward(&w, x, n, "band envelope", &X, err);
     if (!st)
-        st = ds_fft_work_reserve(&w, n, err);
+        st = analytic_band(&w, X, n, a, b, err);
     if (!st) {
-        fftw_complex *Z = w.a, *z = w.b;
-        memset(Z, 0, n * sizeof *Z);
-        for (size_t j = a; j <= b; j++) {
-            double c = (j == 0 || (n % 2 == 0 && j == n / 2)) ? 1.0 : 2.0;
-            Z[j][0] = c * X[j][0];
-            Z[j][1] = c * X[j][1];
-        }
-        st = ds_fft_c2c(&w, n, FFTW_BACKWARD, Z, z, err);
-        for (size_t k = 0; !st && k < n; k++) {
+        const fftw_complex *z = w.b;
+        for (size_t k = 0; k < n; k++) {
             env[k] = hypot(z[k][0], z[k][1]) / (double)n;
             if (band)
                 band[k] = z[k][0] / (double)n;
