@@ -4,7 +4,10 @@
  * comes back exactly, for noise (every byte differs from the row above),
  * a flat background with lines (the figures' case: rows that repeat), one
  * row, one column, and widths that are not a multiple of the 4 pixels the
- * filter takes at a time. */
+ * filter takes at a time; with no spare room after the image (the stream
+ * in a buffer of its own), and with room, where the stream is written
+ * after the filtered rows: nothing may be written past the room given (a
+ * guard band after it must be left as it was). */
 #include <png.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -23,12 +26,17 @@ static uint32_t next_u32(void)
     return (uint32_t)(rng >> 16);
 }
 
+enum { GUARD = 256 };
+
 /* Encode the w x h image of pattern `kind` (0 noise, 1 lines on white) with
- * stride bytes a row, decode it, and count the pixels that differ (-1: the
- * file could not be written or read). */
-static long round_trip(int w, int h, size_t stride, int kind)
+ * stride bytes a row and `room` spare bytes after it, decode it, and count
+ * the pixels that differ (-1: the file could not be written or read, or a
+ * byte of the guard band after the room changed). */
+static long round_trip_room(int w, int h, size_t stride, int kind, size_t room)
 {
-    unsigned char *px = calloc((size_t)h, stride);
+    size_t cap = (size_t)h * stride + room;
+    unsigned char *px = calloc(cap + GUARD, 1);
+    memset(px + cap, 0xA5, GUARD);
     uint32_t *want = malloc((size_t)w * (size_t)h * sizeof *want);
     for (int y = 0; y < h; y++)
         for (int x = 0; x < w; x++) {
@@ -43,9 +51,11 @@ static long round_trip(int w, int h, size_t stride, int kind)
     char path[64];
     snprintf(path, sizeof path, "test_png_write_%d_%d_%d.png", w, h, kind);
     FILE *fp = fopen(path, "wb");
-    int st = fp ? ds_png_write_rgb24(fp, px, stride, w, h) : -1;
+    int st = fp ? ds_png_write_rgb24(fp, px, stride, cap, w, h) : -1;
     if (fp)
         fclose(fp);
+    for (size_t i = 0; i < GUARD; i++)
+        st |= px[cap + i] != 0xA5;
     long bad = -1;
     png_image im;
     memset(&im, 0, sizeof im);
@@ -70,6 +80,11 @@ static long round_trip(int w, int h, size_t stride, int kind)
     return bad;
 }
 
+static long round_trip(int w, int h, size_t stride, int kind)
+{
+    return round_trip_room(w, h, stride, kind, 0);
+}
+
 int main(void)
 {
     check_int("noise 1200 x 800 (cairo's stride) decodes to its pixels", round_trip(1200, 800, 4800, 0), 0);
@@ -83,5 +98,11 @@ int main(void)
     }
     check_int("one row of noise", round_trip(37, 1, 148, 0), 0);
     check_int("one column of noise", round_trip(1, 40, 4, 0), 0);
+    /* the figures' buffer: 2 MiB pages, 4 MiB for 1200 x 800, 1.3 MB of room */
+    check_int("lines on white, stream in the room after the image",
+              round_trip_room(1200, 800, 4800, 1, 4194304 - 3840000), 0);
+    check_int("noise, room too small for its stream: a buffer of its own",
+              round_trip_room(1200, 800, 4800, 0, 4194304 - 3840000), 0);
+    check_int("noise 9 x 13 with one spare byte", round_trip_room(9, 13, 36, 0, 1), 0);
     return check_summary();
 }

@@ -35,6 +35,34 @@ static double *scaled(const double *v, size_t n, double k)
     return out;
 }
 
+/* The zoom panel's x in ms: a copy of t[i0 - 1 .. i1] times k, where
+ * [i0, i1) are the points that ds_plot_write keeps inside [x0, x1] of a
+ * sorted series (the same comparisons on the same scaled values, so the
+ * figure is the one the whole copy gives, pixel for pixel); *off is i0 - 1
+ * (or 0) and *m the copy's length.  An unsorted t is copied whole.  The
+ * whole copy of a 1 s record was 375 kB of fresh pages for a few hundred
+ * points drawn.  NULL when out of memory. */
+static double *scaled_window(const double *t, size_t n, double k, double x0, double x1,
+                             size_t *off, size_t *m)
+{
+    double last = -INFINITY;
+    int sorted = 1;
+    for (size_t i = 0; i < n && sorted; i++)
+        if (!isnan(t[i])) {
+            sorted = !(t[i] < last);
+            last = t[i];
+        }
+    size_t i0 = 0, i1 = n;
+    if (sorted) {
+        while (i0 < n && !(t[i0] * k >= x0)) i0++;
+        while (i1 > i0 && !(t[i1 - 1] * k <= x1)) i1--;
+    }
+    size_t a = i0 > 0 ? i0 - 1 : 0, b = i1 < n ? i1 + 1 : n;
+    *off = a;
+    *m = b - a;
+    return scaled(t + a, b - a, k);
+}
+
 static int check_arrays(const char *what, const double *x, const double *y, size_t n, ds_error *err)
 {
     if (!x || !y || n < 2)
@@ -70,9 +98,10 @@ int ds_plot_waveform(const char *dir, const char *stem, const double *t, const d
     if (zoom) {
         p[0].span_x0 = zoom_t0;
         p[0].span_x1 = zoom_t1;
-        if (!(tms = scaled(t, n, 1e3)))
+        size_t off, m;
+        if (!(tms = scaled_window(t, n, 1e3, zoom_t0 * 1e3, zoom_t1 * 1e3, &off, &m)))
             return ds_error_set(err, DS_ERR_NOMEM, "out of memory plotting the waveform (%zu points)", n);
-        zoom_s = (ds_plot_series){.x = tms, .y = a, .n = n, .colour = DS_PLOT_BLUE};
+        zoom_s = (ds_plot_series){.x = tms, .y = a + off, .n = m, .colour = DS_PLOT_BLUE};
         snprintf(ztitle, sizeof ztitle, "zoom: %.4g – %.4g ms", zoom_t0 * 1e3, zoom_t1 * 1e3);
         p[1].title = ztitle;
         p[1].xlabel = "t (ms)";

@@ -47,6 +47,7 @@
 
 #include "dentsim/outfile.h"
 #include "plot_decimate.h"
+#include "plot_pixels.h"
 #include "png_write.h"
 
 static pthread_mutex_t plot_lock = PTHREAD_MUTEX_INITIALIZER;
@@ -774,11 +775,19 @@ static int render_locked(const prep_figure *pf, const char *dev, FILE *fp, cairo
  * case but -1. */
 static int render_png(const prep_figure *pf, FILE *fp, char *msg, size_t cap)
 {
-    cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, pf->width, pf->height);
-    cairo_t *cr = cairo_create(s);
-    if (cairo_status(cr) != CAIRO_STATUS_SUCCESS) {
-        cairo_destroy(cr);
+    int stride = cairo_format_stride_for_width(CAIRO_FORMAT_RGB24, pf->width);
+    size_t mapped = 0;
+    unsigned char *px = stride > 0 ? plot_pixels_alloc((size_t)stride * (size_t)pf->height, &mapped)
+                                   : NULL;
+    cairo_surface_t *s = px ? cairo_image_surface_create_for_data(px, CAIRO_FORMAT_RGB24,
+                                                                  pf->width, pf->height, stride)
+                            : NULL;
+    cairo_t *cr = s ? cairo_create(s) : NULL;
+    if (!cr || cairo_status(cr) != CAIRO_STATUS_SUCCESS) {
+        if (cr)
+            cairo_destroy(cr);
         cairo_surface_destroy(s);
+        plot_pixels_free(px, mapped);
         snprintf(msg, cap, "out of memory for a %d x %d image", pf->width, pf->height);
         fclose(fp);
         return 2;
@@ -791,9 +800,7 @@ static int render_png(const prep_figure *pf, FILE *fp, char *msg, size_t cap)
     pthread_mutex_unlock(&plot_lock);
     cairo_destroy(cr);
     cairo_surface_flush(s);
-    int enc = r == 0 ? ds_png_write_rgb24(fp, cairo_image_surface_get_data(s),
-                                          (size_t)cairo_image_surface_get_stride(s), pf->width,
-                                          pf->height)
+    int enc = r == 0 ? ds_png_write_rgb24(fp, px, (size_t)stride, mapped, pf->width, pf->height)
                      : 0;
     if (enc == -2)
         snprintf(msg, cap, "out of memory encoding a %d x %d PNG", pf->width, pf->height);
@@ -802,6 +809,7 @@ static int render_png(const prep_figure *pf, FILE *fp, char *msg, size_t cap)
     if (enc != 0)
         r = enc == -2 ? 2 : 1;
     cairo_surface_destroy(s);
+    plot_pixels_free(px, mapped);
     if (r < 0)
         return r;
     if (fclose(fp) != 0 && r == 0) {

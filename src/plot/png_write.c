@@ -82,26 +82,35 @@ static void filter_up(unsigned char *px, size_t stride, int w, int h, unsigned c
 }
 
 /* The zlib stream of the filtered image (libdeflate, level 1), filtered in
- * place in px (its pixels are lost); *z and *zn own it.  0, or -1 when out
- * of memory. */
-static int idat_stream(unsigned char *px, size_t stride, int w, int h, unsigned char **z,
-                       size_t *zn)
+ * place in px (its pixels are lost).  The stream is written after the
+ * filtered bytes, in px's own spare room [n, cap), when it fits there (a
+ * default figure: 1.3 MB of room for a stream of about 70 kB), so that it
+ * touches no fresh pages; else into a buffer of the compressor's bound,
+ * allocated then.  *z is the stream, *zown what the caller frees (NULL when
+ * the stream is inside px), *zn its length.  0, or -1 when out of memory. */
+static int idat_stream(unsigned char *px, size_t stride, size_t cap, int w, int h,
+                       unsigned char **z, unsigned char **zown, size_t *zn)
 {
     size_t n = (size_t)h * ((size_t)w * 3u + 1u);
     unsigned char *rows = stride > (size_t)w * 3u ? ds_malloc(8u * (size_t)w) : NULL;
     struct libdeflate_compressor *c = rows ? libdeflate_alloc_compressor(1) : NULL;
-    size_t cap = c ? libdeflate_zlib_compress_bound(c, n) : 0;
-    *z = c ? ds_malloc(cap) : NULL;
+    *z = *zown = NULL;
     *zn = 0;
-    if (*z) {
+    if (c) {
         filter_up(px, stride, w, h, rows);
-        *zn = libdeflate_zlib_compress(c, px, n, *z, cap);
+        if (cap > n && (*zn = libdeflate_zlib_compress(c, px, n, px + n, cap - n)) > 0)
+            *z = px + n;
+    }
+    if (c && *zn == 0) { /* no room in px: the bound, which cannot fail to fit */
+        size_t bound = libdeflate_zlib_compress_bound(c, n);
+        if ((*z = *zown = ds_malloc(bound)))
+            *zn = libdeflate_zlib_compress(c, px, n, *z, bound);
     }
     libdeflate_free_compressor(c);
     free(rows);
     if (*zn == 0) { /* the bound makes 0 impossible but for want of memory */
-        free(*z);
-        *z = NULL;
+        free(*zown);
+        *z = *zown = NULL;
         return -1;
     }
     return 0;
@@ -111,24 +120,24 @@ static int idat_stream(unsigned char *px, size_t stride, int w, int h, unsigned 
  * CRCs; the image data is one IDAT chunk deflated by libdeflate (libpng's
  * own path deflates through zlib).  libpng reports errors by longjmp to the
  * png_jmpbuf of the write struct. */
-int ds_png_write_rgb24(FILE *fp, unsigned char *px, size_t stride, int w, int h)
+int ds_png_write_rgb24(FILE *fp, unsigned char *px, size_t stride, size_t cap, int w, int h)
 {
-    unsigned char *z;
+    unsigned char *z, *zown;
     size_t zn;
-    if (w <= 0 || h <= 0)
+    if (w <= 0 || h <= 0 || cap < stride * (size_t)h)
         return -1;
-    if (idat_stream(px, stride, w, h, &z, &zn) != 0)
+    if (idat_stream(px, stride, cap, w, h, &z, &zown, &zn) != 0)
         return -2;
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
     png_infop info = png ? png_create_info_struct(png) : NULL;
     if (!info) {
         png_destroy_write_struct(&png, NULL);
-        free(z);
+        free(zown);
         return -1;
     }
     if (setjmp(png_jmpbuf(png))) {
         png_destroy_write_struct(&png, &info);
-        free(z);
+        free(zown);
         return -1;
     }
     png_init_io(png, fp);
@@ -139,6 +148,6 @@ int ds_png_write_rgb24(FILE *fp, unsigned char *px, size_t stride, int w, int h)
     png_write_chunk(png, (png_const_bytep) "IEND", NULL, 0);
     png_write_flush(png);
     png_destroy_write_struct(&png, &info);
-    free(z);
+    free(zown);
     return 0;
 }

@@ -23,9 +23,11 @@
 
 /* Write the w x h image px (cairo's CAIRO_FORMAT_RGB24: a native 32-bit
  * word 0x00RRGGBB a pixel, rows top to bottom, `stride` >= 4 w bytes
- * apart) to fp as an 8-bit RGB PNG; px is used as the filter's buffer (its
- * pixels are overwritten).  Returns 0, -1 on a libpng or write error, -2
+ * apart) to fp as an 8-bit RGB PNG; px, `cap` >= stride h bytes long, is
+ * used as the filter's buffer (its pixels are overwritten) and, in what the
+ * filtered rows leave of its cap, as the compressor's output where that
+ * fits.  Returns 0, -1 on a libpng or write error (or cap too small), -2
  * when out of memory (fp stays open either way; the caller closes it). */
-int ds_png_write_rgb24(FILE *fp, unsigned char *px, size_t stride, int w, int h);
+int ds_png_write_rgb24(FILE *fp, unsigned char *px, size_t stride, size_t cap, int w, int h);
 
 #endif
