@@ -28,6 +28,24 @@ void *ds_calloc(size_t n, size_t size);
 void *ds_realloc(void *p, size_t size);
 void ds_free(void *p); /* free(p); NULL is a no-op */
 
+/* Large scratch buffers (the analysis's record window, segments and FFT
+ * arrays): `bytes` uninitialised bytes aligned to 64 (FFTW's SIMD arrays
+ * need 16 or 32), released with ds_large_free only (not free()); NULL if
+ * out of memory (the failure hook counts it as one allocation).  From
+ * DS_LARGE_HUGE_BYTES on, a buffer is a mapping of its own rounded up to
+ * whole 2 MiB and aligned to 2 MiB, advised for transparent huge pages
+ * (madvise MADV_HUGEPAGE) before its first touch: a buffer's first touch
+ * is a page fault for each of its pages, and on a virtual machine a 4 KiB
+ * fault cost 8.5 us against 110 us for a whole 2 MiB page (0.2 us a 4 KiB
+ * of it; bench/README.md, "Page faults"), so a huge page is cheaper in time
+ * from about 13 touched pages on, and from 256 KiB on at most 8 times the
+ * memory of a buffer, at most 2 MiB more.  Where the kernel grants no huge
+ * pages the mapping faults 4 KiB pages as they are touched, as malloc's
+ * would. */
+#define DS_LARGE_HUGE_BYTES ((size_t)256 << 10)
+void *ds_large_alloc(size_t bytes);
+void ds_large_free(void *p); /* NULL is a no-op */
+
 /* A path (or any text) of whatever length printf-formatted into a new
  * string *out (caller frees); DS_ERR_NOMEM with a message in err if out of
  * memory.  For file names built from a directory: no fixed buffer that
