@@ -56,7 +56,11 @@ struct ds_h5rows {
     size_t chunk_rows;  /* rows per chunk = rows the buffer holds */
     size_t written;     /* rows in the dataset */
     size_t buffered;    /* rows in buf, not yet written */
-    void *buf;          /* chunk_rows rows of kind (strings: owned char *) */
+    void *buf;          /* chunk_rows rows of kind (strings: owned char *),
+                           allocated at the first append that leaves rows
+                           buffered: a caller appending whole chunks has
+                           them encoded from its own memory (no copy, and
+                           no 64 KiB of fresh pages a column) */
     bool direct;        /* chunks written past the filters (h5_chunk.h):
                            not strings, little-endian hosts */
     unsigned p0;        /* first packed plane of the last chunk (h5_chunk.h) */
@@ -449,15 +453,14 @@ static size_t rows_chunk_bytes(const ds_h5rows *r)
 #define DS_H5_DIRECT 0
 #endif
 
-/* Pad the buffered rows to a chunk with zeros and encode it (no lock: the
- * coding of distinct files' chunks runs in parallel); *data and *mask as
- * ds_h5_chunk_encode gives them. */
-static size_t rows_encode(ds_h5rows *r, const unsigned char **data, uint32_t *mask)
+/* Encode the chunk at src, whole (no lock: the coding of distinct files'
+ * chunks runs in parallel); *data and *mask as ds_h5_chunk_encode gives
+ * them. */
+static size_t rows_encode(ds_h5rows *r, const void *src, const unsigned char **data,
+                          uint32_t *mask)
 {
-    size_t row = (r->width ? r->width : 1) * kind_size(r->kind);
-    memset((unsigned char *)r->buf + r->buffered * row, 0, (r->chunk_rows - r->buffered) * row);
-    return ds_h5_chunk_encode(r->file->z, r->buf, rows_chunk_bytes(r), r->file->shuf, r->file->zbuf, &r->p0,
-                              data, mask);
+    return ds_h5_chunk_encode(r->file->z, src, rows_chunk_bytes(r), r->file->shuf, r->file->zbuf,
+                              &r->p0, data, mask);
 }
 
 int ds_h5_rows_create(ds_h5file *f, const char *name, ds_h5_kind kind, size_t width,
@@ -472,12 +475,9 @@ int ds_h5_rows_create(ds_h5file *f, const char *name, ds_h5_kind kind, size_t wi
                             "1-D (width 0, not %zu)", f->path, name, width);
     ds_h5rows *r = ds_calloc(1, sizeof *r);
     size_t cr = chunk_rows_for(kind, width);
-    void *buf = r ? ds_calloc(cr * (width ? width : 1), kind_size(kind)) : NULL;
-    if (!buf) {
-        free(r);
+    if (!r)
         return ds_error_set(err, DS_ERR_NOMEM, "%s: out of memory for row set '%s'", f->path, name);
-    }
-    *r = (ds_h5rows){.file = f, .kind = kind, .width = width, .chunk_rows = cr, .buf = buf};
+    *r = (ds_h5rows){.file = f, .kind = kind, .width = width, .chunk_rows = cr};
     if (DS_H5_DIRECT && kind != DS_H5_STRING) {
         size_t bytes = rows_chunk_bytes(r);
         r->direct = true;
@@ -491,7 +491,6 @@ int ds_h5_rows_create(ds_h5file *f, const char *name, ds_h5_kind kind, size_t wi
         if (f->zcap >= bytes && !f->z)
             f->z = libdeflate_alloc_compressor(1);
         if (!f->z || f->zcap < bytes) {
-            free(buf);
             free(r);
             return ds_error_set(err, DS_ERR_NOMEM, "%s: out of memory for row set '%s'", f->path,
                                 name);
@@ -505,7 +504,6 @@ int ds_h5_rows_create(ds_h5file *f, const char *name, ds_h5_kind kind, size_t wi
     st = r->did < 0 ? h5_fail(err, f->reason, f->path, "create row set", name) : DS_OK;
     unlock();
     if (st) {
-        free(buf);
         free(r);
         return st;
     }
@@ -515,18 +513,22 @@ int ds_h5_rows_create(ds_h5file *f, const char *name, ds_h5_kind kind, size_t wi
     return DS_OK;
 }
 
-/* Write the buffered rows at the end of the dataset.  Lock taken. */
-static int rows_flush(ds_h5rows *r, ds_error *err)
+/* Write n rows at the end of the dataset: those of src, a whole chunk
+ * (direct row sets only), or with src NULL the n buffered ones.  Lock
+ * taken. */
+static int rows_write(ds_h5rows *r, const void *src, size_t n, ds_error *err)
 {
-    if (r->buffered == 0)
-        return DS_OK;
     ds_h5file *f = r->file;
     int rank = r->width ? 2 : 1;
-    hsize_t start[2] = {r->written, 0}, count[2] = {r->buffered, r->width};
-    hsize_t dims[2] = {r->written + r->buffered, r->width};
+    hsize_t start[2] = {r->written, 0}, count[2] = {n, r->width};
+    hsize_t dims[2] = {r->written + n, r->width};
     const unsigned char *data = NULL;
     uint32_t mask = 0;
-    size_t size = r->direct ? rows_encode(r, &data, &mask) : 0;
+    if (r->direct && !src) { /* the buffered rows padded to a chunk with zeros */
+        size_t row = (r->width ? r->width : 1) * kind_size(r->kind);
+        memset((unsigned char *)r->buf + n * row, 0, (r->chunk_rows - n) * row);
+    }
+    size_t size = r->direct ? rows_encode(r, src ? src : r->buf, &data, &mask) : 0;
     lock();
     hid_t fs = H5I_INVALID_HID, ms = H5I_INVALID_HID;
     long long e = note(f->reason, H5Dset_extent(r->did, dims));
@@ -546,13 +548,20 @@ static int rows_flush(ds_h5rows *r, ds_error *err)
         H5Sclose(fs);
     unlock();
     if (st == DS_OK) {
-        if (r->kind == DS_H5_STRING)
-            for (size_t i = 0; i < r->buffered; i++)
+        if (!src && r->kind == DS_H5_STRING)
+            for (size_t i = 0; i < n; i++)
                 free(((char **)r->buf)[i]);
-        r->written += r->buffered;
-        r->buffered = 0;
+        r->written += n;
+        if (!src)
+            r->buffered = 0;
     }
     return st;
+}
+
+/* Write the buffered rows at the end of the dataset. */
+static int rows_flush(ds_h5rows *r, ds_error *err)
+{
+    return r->buffered ? rows_write(r, NULL, r->buffered, err) : DS_OK;
 }
 
 /* Copy n rows of `size` bytes each from src into the buffer, flushing it
@@ -570,6 +579,17 @@ static int rows_put(ds_h5rows *r, ds_h5_kind kind, const void *src, size_t n, ds
     size_t row = kind_size(kind) * (r->width ? r->width : 1);
     const unsigned char *p = src;
     while (n > 0) {
+        if (r->direct && r->buffered == 0 && n >= r->chunk_rows) { /* a whole chunk: as it is */
+            int st = rows_write(r, p, r->chunk_rows, err);
+            if (st)
+                return st;
+            p += r->chunk_rows * row;
+            n -= r->chunk_rows;
+            continue;
+        }
+        if (!r->buf && !(r->buf = ds_calloc(r->chunk_rows, row)))
+            return ds_error_set(err, DS_ERR_NOMEM, "%s: out of memory for row set '%s'",
+                                r->file->path, r->name);
         size_t take = r->chunk_rows - r->buffered;
         if (take > n)
             take = n;
@@ -625,7 +645,7 @@ size_t ds_h5_rows_count(const ds_h5rows *r)
  * included), and unlink it from its file. */
 static void rows_release(ds_h5rows *r)
 {
-    if (r->kind == DS_H5_STRING)
+    if (r->kind == DS_H5_STRING && r->buf)
         for (size_t i = 0; i < r->buffered; i++)
             free(((char **)r->buf)[i]);
     for (ds_h5rows **p = &r->file->rows; *p; p = &(*p)->next)

@@ -39,7 +39,8 @@ int ds_run_h5_open(ds_run_h5 *h, const char *dir, const ds_model *m, int balls, 
     h->n_cols = type->n_outputs;
     char path[1500];
     snprintf(path, sizeof path, "%s/signal.h5", dir);
-    h->block = ds_malloc((size_t)(h->n_cols + 1) * DS_RUN_H5_BLOCK * sizeof *h->block);
+    /* 320 kB for the 4 columns and t: a huge page, not 80 page faults */
+    h->block = ds_large_alloc((size_t)(h->n_cols + 1) * DS_RUN_H5_BLOCK * sizeof *h->block);
     if (!h->block)
         return ds_error_set(err, DS_ERR_NOMEM, "out of memory for %s", path);
     int st = ds_h5_create(&h->file, path, err);
@@ -79,12 +80,18 @@ int ds_run_h5_forces(ds_run_h5 *h, const double *qb, ds_error *err)
     return h->forces ? ds_h5_rows_append(h->forces, qb, 1, err) : DS_OK;
 }
 
-/* Close the row sets and label each with its unit. */
+/* Append each column's pending samples and close it, one column after
+ * the other (a row set's buffer for its last, partial chunk is freed before
+ * the next is made: the heap gives the next the same pages), and label each
+ * with its unit. */
 static int h5_close_columns(ds_run_h5 *h, const ds_model_type *type, ds_error *err)
 {
-    int st = h5_drain(h, err);
-    size_t n = ds_h5_rows_count(h->col[0]);
+    int st = DS_OK;
+    size_t n = ds_h5_rows_count(h->col[0]) + h->pending;
     for (int i = 0; i <= h->n_cols && !st; i++) {
+        st = ds_h5_rows_append(h->col[i], h->block + (size_t)i * DS_RUN_H5_BLOCK, h->pending, err);
+        if (st)
+            break;
         if (ds_h5_rows_count(h->col[i]) != n)
             st = ds_error_set(err, DS_ERR_NUMERIC, "%s: column %d has %zu samples, t has %zu",
                               ds_h5_path(h->file), i, ds_h5_rows_count(h->col[i]), n);
@@ -244,7 +251,7 @@ int ds_run_h5_finish(ds_run_h5 *h, const ds_model *m, const ds_config *cfg,
         ds_run_h5_abort(h);
         return st;
     }
-    free(h->block);
+    ds_large_free(h->block);
     memset(h, 0, sizeof *h);
     return ds_h5_commit(f, err);
 }
@@ -252,6 +259,6 @@ int ds_run_h5_finish(ds_run_h5 *h, const ds_model *m, const ds_config *cfg,
 void ds_run_h5_abort(ds_run_h5 *h)
 {
     ds_h5_abort(h->file); /* closes the row sets too */
-    free(h->block);
+    ds_large_free(h->block);
     memset(h, 0, sizeof *h);
 }

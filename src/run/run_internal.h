@@ -110,15 +110,18 @@ void ds_noise_free(ds_noise *nz);
  * and the forces'.  An all-zero (memset) value is "not written". */
 /* Samples a column of signal.h5 gathers before it is appended: a call per
  * block, not per sample and column (that cost 16 M instructions a recorded
- * second at 48 kHz). */
-#define DS_RUN_H5_BLOCK 1024
+ * second at 48 kHz).  One chunk of a column (DS_H5_CHUNK_BYTES of doubles):
+ * a full block is encoded from here as it is, with no copy into a row
+ * set's buffer (which is then only made for the last, partial chunk). */
+#define DS_RUN_H5_BLOCK (DS_H5_CHUNK_BYTES / sizeof(double))
 
 typedef struct ds_run_h5 {
     ds_h5file *file;                    /* owned; NULL: not written */
     int n_cols;                         /* output columns of the model */
     ds_h5rows *col[DS_MAX_OUTPUTS + 1]; /* t, then each column; owned by file */
     ds_h5rows *forces;                  /* n x Z, NULL without output.forces */
-    double *block;                      /* owned: (n_cols + 1) x DS_RUN_H5_BLOCK,
+    double *block;                      /* owned (ds_large_alloc):
+                                           (n_cols + 1) x DS_RUN_H5_BLOCK,
                                            column c's pending samples at
                                            block + c * DS_RUN_H5_BLOCK (t: s,
                                            columns: their units) */
