@@ -187,7 +187,9 @@ static int products_plots(const ds_run_sink *s, const char *dir, const ds_config
     unsigned fmt = pf == DS_PLOT_FORMAT_SVG    ? DS_PLOT_SVG
                    : pf == DS_PLOT_FORMAT_BOTH ? DS_PLOT_PNG | DS_PLOT_SVG
                                                : DS_PLOT_PNG;
-    double *t = ds_malloc(n * sizeof *t), *f = NULL;
+    /* the waveform's times: 384 kB for 1 s at 48 kHz, a huge page (1 page
+     * fault, not 94) from ds_large_alloc */
+    double *t = ds_large_alloc(n * sizeof *t), *f = NULL;
     if (!t)
         return ds_error_set(err, DS_ERR_NOMEM, "out of memory for plots");
     for (size_t k = 0; k < n; k++)
@@ -234,7 +236,7 @@ static int products_plots(const ds_run_sink *s, const char *dir, const ds_config
                            s->pass_q.data[0], fmt, err);
     if (st == DS_OK && s->pass_t.n > 1)
         st = products_passage_csv(s, dir, err);
-    free(t);
+    ds_large_free(t);
     free(f);
     return st;
 }
