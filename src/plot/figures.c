@@ -40,8 +40,8 @@ static double *scaled(const double *v, size_t n, double k)
  * sorted series (the same comparisons on the same scaled values, so the
  * figure is the one the whole copy gives, pixel for pixel); *off is i0 - 1
  * (or 0) and *m the copy's length.  An unsorted t is copied whole.  The
- * whole copy of a 1 s record was 375 kB of fresh pages for a few hundred
- * points drawn.  NULL when out of memory. */
+ * whole copy of a 1 s record was 384 kB of fresh pages (94 page faults)
+ * for the few hundred points drawn.  NULL when out of memory. */
 static double *scaled_window(const double *t, size_t n, double k, double x0, double x1,
                              size_t *off, size_t *m)
 {

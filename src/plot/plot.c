@@ -769,9 +769,10 @@ static int render_locked(const prep_figure *pf, const char *dev, FILE *fp, cairo
 /* Bytes to allocate for an image of `bytes` bytes of pixels: from
  * DS_LARGE_HUGE_BYTES on, whole 2 MiB pages (ds_large_alloc maps them for
  * transparent huge pages: a default figure's 3.84 MB of pixels are then 2
- * page faults, not 940, which were 1 850 of a default run's 5 100 and 40 %
- * of the system time its figures added), the rest of the last page room
- * for the PNG's zlib stream (png_write.h); below, the pixels only. */
+ * page faults, not 940; cairo's own surfaces were 1 850 of the 5 100 page
+ * faults of a default run, at about 9 us each on the machine measured),
+ * the rest of the last page room for the PNG's zlib stream (png_write.h);
+ * below, the pixels only. */
 static size_t pixels_bytes(size_t bytes)
 {
     const size_t huge = (size_t)2 << 20;

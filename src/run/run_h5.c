@@ -39,7 +39,8 @@ int ds_run_h5_open(ds_run_h5 *h, const char *dir, const ds_model *m, int balls, 
     h->n_cols = type->n_outputs;
     char path[1500];
     snprintf(path, sizeof path, "%s/signal.h5", dir);
-    /* 320 kB for the 4 columns and t: a huge page, not 80 page faults */
+    /* a chunk per column: 320 kB for the default model's 4 columns and t,
+     * a huge page rather than 80 page faults */
     h->block = ds_large_alloc((size_t)(h->n_cols + 1) * DS_RUN_H5_BLOCK * sizeof *h->block);
     if (!h->block)
         return ds_error_set(err, DS_ERR_NOMEM, "out of memory for %s", path);
