@@ -420,6 +420,11 @@ int ds_analyzer_alloc(ds_analyzer **z, double fs, const ds_frequencies *freqs,
 int ds_analyzer_add(ds_analyzer *z, const double *x, size_t n, ds_error *err);
 /* Samples added so far. */
 size_t ds_analyzer_count(const ds_analyzer *z);
+/* The record will have about n samples (0: unknown), announced before the
+ * first: the window is then held in one buffer of min(n, window) samples
+ * instead of one grown by doubling (a record longer than announced still
+ * grows it).  Results do not depend on it. */
+void ds_analyzer_expect(ds_analyzer *z, size_t n);
 /* End of the record: the analysis into a, as ds_analysis_run (a owns its
  * spectra; on failure a is empty).  The analyser can only be freed after. */
 int ds_analyzer_finish(ds_analyzer *z, ds_analysis *a, ds_error *err);

@@ -68,6 +68,7 @@ int ds_run_products_init(ds_run_sink *s, const ds_config *cfg, ds_error *err)
         return st;
     long count = ds_sim_sample_count(cfg->simulation.duration, cfg->simulation.sample_rate);
     size_t len = count > 0 ? (size_t)count : 0;
+    ds_analyzer_expect(s->analyzer, len);
     if (s->keep_channel)
         st = ds_vec_reserve(&s->channel, len);
     for (int i = 0; st == DS_OK && s->keep_all && i <= s->n_outputs; i++)

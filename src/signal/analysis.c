@@ -116,7 +116,7 @@ int ds_analysis_whole(ds_analysis *a, const double *x, size_t n, const ds_freque
     if (!st)
         st = ds_envelope_from_dft(&a->envelope, &w, X, n, a->fs, a->band_lo_hz, a->band_hi_hz,
                                   err);
-    fftw_free(X);
+    ds_fft_free(X);
     ds_fft_work_free(&w);
     return st;
 }
@@ -145,8 +145,10 @@ int ds_analysis_run_with_stats(ds_analysis *a, const double *x, size_t n, double
     memset(a, 0, sizeof *a);
     ds_analyzer *z;
     int st = ds_analyzer_alloc(&z, fs, freqs, opt, err);
-    if (!st)
+    if (!st) {
+        ds_analyzer_expect(z, n);
         st = ds_analyzer_add(z, x, n, err);
+    }
     if (!st)
         st = ds_analyzer_finish(z, a, err);
     ds_analyzer_free(z);

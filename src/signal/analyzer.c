@@ -43,9 +43,10 @@ struct ds_analyzer {
     size_t W;                 /* window, samples (>= L); SIZE_MAX: the whole record */
     ds_analysis res;          /* fs, band fields; spectra at the end */
     bool streaming;           /* phase 2: the band is known */
-    double *win;              /* phase 1: the held record; owned */
+    double *win;              /* phase 1: the held record; owned (ds_large_alloc) */
     size_t nwin, capwin;
-    double *seg;              /* phase 2: L samples; owned */
+    size_t expect;            /* samples the record is expected to have; 0: unknown */
+    double *seg;              /* phase 2: L samples; owned (ds_large_alloc) */
     size_t nseg;
     fftw_complex *X;          /* L points: a segment's DFT; owned */
     ds_fft_work w;            /* plans of length L; scratch a (the segment, then
@@ -113,6 +114,8 @@ int ds_analyzer_alloc(ds_analyzer **out, double fs, const ds_frequencies *freqs,
 
 size_t ds_analyzer_count(const ds_analyzer *z) { return z->n; }
 
+void ds_analyzer_expect(ds_analyzer *z, size_t n) { z->expect = n; }
+
 /* One segment of L samples into both Welch sums. */
 static int segment(ds_analyzer *z, const double *x, ds_error *err)
 {
@@ -140,7 +143,7 @@ static int stream_buffers(ds_analyzer *z, ds_error *err)
                                    &z->jhi, err);
     if (st)
         return ds_error_prefix(err, "analysis segment of %zu samples", L);
-    z->seg = ds_malloc(L * sizeof *z->seg);
+    z->seg = ds_large_alloc(L * sizeof *z->seg);
     z->X = ds_fft_alloc(L);
     if (!z->seg || !z->X)
         return ds_error_set(err, DS_ERR_NOMEM, "analysis: segments of %zu samples: out of "
@@ -169,24 +172,38 @@ static int start_streaming(ds_analyzer *z, ds_error *err)
     z->nseg = z->nwin > start ? z->nwin - start : 0; /* < L */
     if (z->nseg)
         memcpy(z->seg, z->win + start, z->nseg * sizeof *z->seg);
-    free(z->win);
+    ds_large_free(z->win);
     z->win = NULL;
     z->nwin = z->capwin = 0;
     z->streaming = true;
     return DS_OK;
 }
 
-/* Phase 1: hold x; grows by doubling, never beyond W. */
+/* The window's capacity after cap samples (0: none yet): first the
+ * expected length of the record if known, else 4096 samples, then
+ * doubling; never beyond W. */
+static size_t hold_capacity(const ds_analyzer *z, size_t cap)
+{
+    size_t next = cap ? (cap <= SIZE_MAX / 2 ? 2 * cap : SIZE_MAX)
+                      : (z->expect ? z->expect : 4096);
+    return next < z->W ? next : z->W;
+}
+
+/* Phase 1: hold x.  The buffer is allocated once at its final size when
+ * the record's length was announced (ds_analyzer_expect): a new buffer's
+ * pages are each a fault at their first touch, and growing copies into
+ * fresh ones (bench/README.md, "Page faults"). */
 static int hold(ds_analyzer *z, double x, ds_error *err)
 {
     if (z->nwin == z->capwin) {
-        size_t cap = z->capwin ? 2 * z->capwin : 4096;
-        if (cap > z->W)
-            cap = z->W;
-        double *d = ds_realloc(z->win, cap * sizeof *d);
+        size_t cap = hold_capacity(z, z->capwin);
+        double *d = cap <= SIZE_MAX / sizeof *d ? ds_large_alloc(cap * sizeof *d) : NULL;
         if (!d)
             return ds_error_set(err, DS_ERR_NOMEM, "analysis: holding %zu samples: out of "
                                 "memory", cap);
+        if (z->nwin)
+            memcpy(d, z->win, z->nwin * sizeof *d);
+        ds_large_free(z->win);
         z->win = d;
         z->capwin = cap;
     }
@@ -267,9 +284,9 @@ void ds_analyzer_free(ds_analyzer *z)
 {
     if (!z)
         return;
-    free(z->win);
-    free(z->seg);
-    fftw_free(z->X);
+    ds_large_free(z->win);
+    ds_large_free(z->seg);
+    ds_fft_free(z->X);
     ds_fft_work_free(&z->w);
     ds_welch_free(&z->spec);
     ds_welch_free(&z->env);

@@ -104,7 +104,7 @@ int ds_envelope_spectrum(ds_spectrum *s, const double *x, size_t n, double fs, d
     st = ds_fft_real_forward(&w, x, n, "envelope", &X, err);
     if (!st)
         st = ds_envelope_from_dft(s, &w, X, n, fs, lo_hz, hi_hz, err);
-    fftw_free(X);
+    ds_fft_free(X);
     ds_fft_work_free(&w);
     return st;
 }
@@ -130,7 +130,7 @@ int ds_band_envelope(double *env, double *band, const double *x, size_t n, doubl
                 band[k] = z[k][0] / (double)n;
         }
     }
-    fftw_free(X);
+    ds_fft_free(X);
     ds_fft_work_free(&w);
     return st;
 }

@@ -1,47 +1,20 @@
 /* fft.c — FFTW plans behind one mutex, and a caller's set of plans (see
  * fft.h). */
-#define _DEFAULT_SOURCE /* madvise, MADV_HUGEPAGE */
 #include "signal/fft.h"
 
 #include <limits.h>
 #include <stdint.h>
 #include <string.h>
-#include <sys/mman.h>
-#include <unistd.h>
 
 #include "dentsim/alloc.h"
 #include "dentsim/fftwlock.h"
 
-/* Buffers from this size on are offered transparent huge pages. */
-#define DS_FFT_HUGE_BYTES ((size_t)2 << 20)
-
-/* Advise the whole pages of [p, p + bytes) for transparent huge pages when
- * bytes >= DS_FFT_HUGE_BYTES, before their first touch: a hint (the kernel
- * may ignore it; contents and sizes do not change); a no-op without
- * MADV_HUGEPAGE. */
-static void advise_huge(void *p, size_t bytes)
-{
-#ifdef MADV_HUGEPAGE
-    long page = sysconf(_SC_PAGESIZE);
-    if (bytes < DS_FFT_HUGE_BYTES || page <= 0)
-        return;
-    uintptr_t pg = (uintptr_t)page, lo = ((uintptr_t)p + pg - 1) / pg * pg;
-    uintptr_t hi = ((uintptr_t)p + bytes) / pg * pg;
-    if (hi > lo)
-        (void)madvise((void *)lo, (size_t)(hi - lo), MADV_HUGEPAGE);
-#else
-    (void)p;
-    (void)bytes;
-#endif
-}
-
 fftw_complex *ds_fft_alloc(size_t n)
 {
-    fftw_complex *p = ds_alloc_should_fail() ? NULL : fftw_alloc_complex(n);
-    if (p)
-        advise_huge(p, n * sizeof *p);
-    return p;
+    return n > SIZE_MAX / sizeof(fftw_complex) ? NULL : ds_large_alloc(n * sizeof(fftw_complex));
 }
+
+void ds_fft_free(fftw_complex *p) { ds_large_free(p); }
 
 fftw_plan ds_fft_plan_c2c(size_t n, fftw_complex *in, fftw_complex *out, int sign)
 {
@@ -92,8 +65,8 @@ void ds_fft_work_free(ds_fft_work *w)
 {
     for (int i = 0; i < w->count; i++)
         ds_fft_destroy(w->slot[i].plan);
-    fftw_free(w->a);
-    fftw_free(w->b);
+    ds_fft_free(w->a);
+    ds_fft_free(w->b);
     ds_fft_work_init(w);
 }
 
@@ -101,8 +74,8 @@ int ds_fft_work_reserve(ds_fft_work *w, size_t m, ds_error *err)
 {
     if (m <= w->cap)
         return DS_OK;
-    fftw_free(w->a);
-    fftw_free(w->b);
+    ds_fft_free(w->a);
+    ds_fft_free(w->b);
     w->a = ds_fft_alloc(m);
     w->b = ds_fft_alloc(m);
     w->cap = w->a && w->b ? m : 0;
@@ -152,7 +125,7 @@ int ds_fft_real_forward(ds_fft_work *w, const double *x, size_t n, const char *w
     }
     st = ds_fft_c2c(w, n, FFTW_FORWARD, w->a, out, err);
     if (st)
-        fftw_free(out);
+        ds_fft_free(out);
     else
         *X = out;
     return st;

@@ -15,7 +15,7 @@
  * caller (an analysis) keeps its plans in a ds_fft_work so that each length
  * is planned once: fftw_execute_dft lets one plan serve any pair of arrays
  * with the alignment of those it was planned with — all arrays passed below
- * come from fftw_alloc_complex, which guarantees it.
+ * come from ds_fft_alloc (64-byte aligned), which guarantees it.
  */
 #ifndef DS_SIGNAL_FFT_H
 #define DS_SIGNAL_FFT_H
@@ -26,14 +26,14 @@
 
 #include "dentsim/status.h"
 
-/* fftw_alloc_complex(n) through the allocation hook (dentsim/alloc.h); a
- * buffer of 2 MiB or more is advised for transparent huge pages
- * (madvise MADV_HUGEPAGE, where the kernel has it): the analysis's large
- * buffers are touched once, fresh, and each 4 KiB page of them was a page
- * fault (the 10 s kurtogram window's 23 MB, 5 600 faults; advised, a 10 s
- * run takes about 7 000 minor faults instead of 11 900: bench/README.md).
- * Free with fftw_free; NULL when out of memory. */
+/* An array of n complex values for the transforms, from the library's
+ * large-buffer allocator (ds_large_alloc, dentsim/alloc.h: 64-byte aligned,
+ * from 256 KiB on whole 2 MiB pages advised for transparent huge pages,
+ * since each fresh 4 KiB page was a page fault: bench/README.md, "Page
+ * faults").  Free with ds_fft_free (not fftw_free); NULL when out of
+ * memory. */
 fftw_complex *ds_fft_alloc(size_t n);
+void ds_fft_free(fftw_complex *p); /* NULL is a no-op */
 
 /* Complex plan of length n, sign FFTW_FORWARD or FFTW_BACKWARD
  * (unnormalised), in != out. NULL on failure. */
@@ -66,7 +66,7 @@ size_t ds_fft_fast_size(size_t n);
  *  - out-of-place complex plans keyed by (length, sign), made on first use;
  *    invariant: slot[0 .. count-1] hold distinct keys and valid plans.  A
  *    full set still transforms, with a plan made and destroyed for the call;
- *  - two scratch arrays a, b of cap points each (fftw_alloc_complex), reused
+ *  - two scratch arrays a, b of cap points each (ds_fft_alloc), reused
  *    by the steps in turn: fresh pages cost a page fault each, which for the
  *    megabytes of an analysis is as much wall time as the arithmetic. */
 typedef struct ds_fft_work {
@@ -93,13 +93,13 @@ int ds_fft_work_reserve(ds_fft_work *w, size_t m, ds_error *err);
 
 /* out[k] = sum_j in[j] exp(sign 2 pi i jk/n), k = 0..n-1 (unnormalised), with
  * w's plan for (n, sign), made on first use.  in and out: n values each,
- * from fftw_alloc_complex (w->a, w->b or others), distinct; in is preserved.
+ * from ds_fft_alloc (w->a, w->b or others), distinct; in is preserved.
  * DS_ERR_NOMEM if FFTW cannot plan. */
 int ds_fft_c2c(ds_fft_work *w, size_t n, int sign, fftw_complex *in, fftw_complex *out,
                ds_error *err);
 
 /* The DFT X_j = sum_k x_k e^{-2 pi i jk/n} of the real x[n], all n bins
- * (X_{n-j} = conj X_j up to round-off), into a new array *X (fftw_free it;
+ * (X_{n-j} = conj X_j up to round-off), into a new array *X (ds_fft_free it;
  * NULL on failure).  Uses w->a as input scratch (reserved here); `what`
  * names the caller in error messages. */
 int ds_fft_real_forward(ds_fft_work *w, const double *x, size_t n, const char *what,

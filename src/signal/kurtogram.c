@@ -261,7 +261,7 @@ static int for_each_piece(ds_fft_work *w, const double *x, const fftw_complex *X
         if (!st)
             st = fn(ctx, &bb, Xp, Lp, err);
     }
-    fftw_free(Xp);
+    ds_fft_free(Xp);
     return st;
 }
 
