@@ -54,7 +54,8 @@ extern "C" {
 typedef struct ds_spectrum {
     size_t n_bins;     /* bins j = 0..n_bins-1 at f_j = j df */
     double df;         /* bin spacing, Hz */
-    double *amplitude; /* amplitude of a sinusoid at bin j, signal units; owned */
+    double *amplitude; /* amplitude of a sinusoid at bin j, signal units; owned:
+                          released by ds_spectrum_free only (ds_large_alloc) */
 } ds_spectrum;
 
 /* Amplitude spectrum of x (n samples at fs Hz) into s (previous contents are

@@ -65,8 +65,7 @@ void ds_fft_work_free(ds_fft_work *w)
 {
     for (int i = 0; i < w->count; i++)
         ds_fft_destroy(w->slot[i].plan);
-    ds_fft_free(w->a);
-    ds_fft_free(w->b);
+    ds_fft_free(w->a); /* b lies in the same block */
     ds_fft_work_init(w);
 }
 
@@ -74,11 +73,14 @@ int ds_fft_work_reserve(ds_fft_work *w, size_t m, ds_error *err)
 {
     if (m <= w->cap)
         return DS_OK;
+    /* a and b in one block, b from a multiple of 4 points (64 bytes: the
+     * alignment of every array a plan is made on, fft.h); one allocation
+     * rounds up to whole huge pages once, not twice */
+    size_t off = (m + 3) / 4 * 4;
     ds_fft_free(w->a);
-    ds_fft_free(w->b);
-    w->a = ds_fft_alloc(m);
-    w->b = ds_fft_alloc(m);
-    w->cap = w->a && w->b ? m : 0;
+    w->a = off <= SIZE_MAX / 2 - m ? ds_fft_alloc(off + m) : NULL;
+    w->b = w->a ? w->a + off : NULL;
+    w->cap = w->a ? m : 0;
     if (!w->cap)
         return ds_error_set(err, DS_ERR_NOMEM, "FFT buffers of %zu points: out of memory", m);
     return DS_OK;

@@ -66,7 +66,8 @@ size_t ds_fft_fast_size(size_t n);
  *  - out-of-place complex plans keyed by (length, sign), made on first use;
  *    invariant: slot[0 .. count-1] hold distinct keys and valid plans.  A
  *    full set still transforms, with a plan made and destroyed for the call;
- *  - two scratch arrays a, b of cap points each (ds_fft_alloc), reused
+ *  - two scratch arrays a, b of cap points each (one ds_fft_alloc block, b
+ *    64-byte aligned after a), reused
  *    by the steps in turn: fresh pages cost a page fault each, which for the
  *    megabytes of an analysis is as much wall time as the arithmetic. */
 typedef struct ds_fft_work {
@@ -76,8 +77,8 @@ typedef struct ds_fft_work {
         int sign;       /* FFTW_FORWARD or FFTW_BACKWARD */
         fftw_plan plan; /* owned */
     } slot[DS_FFT_PLANS_MAX];
-    fftw_complex *a, *b; /* scratch, cap values each; owned; contents belong
-                            to whichever step is running */
+    fftw_complex *a, *b; /* scratch, cap values each, one block owned through
+                            a; contents belong to whichever step is running */
     size_t cap;          /* points in a and in b */
 } ds_fft_work;
 

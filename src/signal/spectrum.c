@@ -19,7 +19,7 @@ void ds_spectrum_free(ds_spectrum *s)
 {
     if (!s)
         return;
-    free(s->amplitude);
+    ds_large_free(s->amplitude);
     memset(s, 0, sizeof *s);
 }
 
@@ -39,9 +39,13 @@ int ds_welch_init(ds_welch *acc, size_t L, ds_error *err)
 {
     acc->L = L;
     acc->count = 0;
-    acc->pow = ds_calloc(L / 2 + 1, sizeof *acc->pow);
+    /* the spectrum's own array once finished (ds_spectrum_free releases it):
+     * from the large-buffer allocator, whose huge pages spare a fault for
+     * each 4 KiB of a 4 s segment's 770 kB of bins */
+    acc->pow = ds_large_alloc((L / 2 + 1) * sizeof *acc->pow);
     if (!acc->pow)
         return ds_error_set(err, DS_ERR_NOMEM, "spectrum of %zu bins: out of memory", L / 2 + 1);
+    memset(acc->pow, 0, (L / 2 + 1) * sizeof *acc->pow);
     return DS_OK;
 }
 
@@ -70,7 +74,7 @@ void ds_welch_finish(ds_welch *acc, ds_spectrum *s, double fs)
 
 void ds_welch_free(ds_welch *acc)
 {
-    free(acc->pow);
+    ds_large_free(acc->pow);
     memset(acc, 0, sizeof *acc);
 }
 
