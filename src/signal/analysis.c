@@ -92,14 +92,11 @@ static int record_dft(ds_fft_work *w, const double *x, size_t n, fftw_complex **
     return st;
 }
 
-int ds_analysis_band(ds_analysis *a, const double *x, size_t n, const ds_frequencies *freqs,
-                     const ds_analysis_options *opt, ds_error *err)
+int ds_analysis_band(ds_analysis *a, ds_fft_work *w, const double *x, size_t n,
+                     const ds_frequencies *freqs, const ds_analysis_options *opt, ds_error *err)
 {
-    ds_fft_work w; /* no DFT of the whole window: the kurtogram works by pieces */
-    ds_fft_work_init(&w);
-    int st = choose_band(a, &w, x, NULL, n, freqs, opt, err);
-    ds_fft_work_free(&w);
-    return st;
+    /* no DFT of the whole window: the kurtogram works by pieces */
+    return choose_band(a, w, x, NULL, n, freqs, opt, err);
 }
 
 int ds_analysis_whole(ds_analysis *a, const double *x, size_t n, const ds_frequencies *freqs,

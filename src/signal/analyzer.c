@@ -46,11 +46,13 @@ struct ds_analyzer {
     double *win;              /* phase 1: the held record; owned (ds_large_alloc) */
     size_t nwin, capwin;
     size_t expect;            /* samples the record is expected to have; 0: unknown */
-    double *seg;              /* phase 2: L samples; owned (ds_large_alloc) */
+    double *seg;              /* phase 2: L samples (in the window's buffer, >= L);
+                                 owned (ds_large_alloc) */
     size_t nseg;
-    fftw_complex *X;          /* L points: a segment's DFT; owned */
-    ds_fft_work w;            /* plans of length L; scratch a (the segment, then
-                                 the envelope's) and b */
+    fftw_complex *X;          /* L points: a segment's DFT; owned; also the
+                                 kurtogram's piece DFT (w.piece) */
+    ds_fft_work w;            /* plans of length L and the kurtogram's; scratch a
+                                 (the segment, then the envelope's) and b */
     size_t jlo, jhi;          /* the band's bins at length L */
     ds_welch spec, env;       /* the two Welch sums */
 };
@@ -135,20 +137,20 @@ static int segment(ds_analyzer *z, const double *x, ds_error *err)
     return st;
 }
 
-/* The segment buffers, once the band is known. */
+/* The segment phase's transform buffers, allocated before the band is
+ * chosen so that the kurtogram works in them too (its pieces' scratch and
+ * DFT): every fresh page is a fault, so the analysis touches one set of
+ * buffers, not one for each phase (bench/README.md, "Page faults"). */
 static int stream_buffers(ds_analyzer *z, ds_error *err)
 {
-    size_t L = z->L;
-    int st = ds_envelope_band_bins(L, z->fs, z->res.band_lo_hz, z->res.band_hi_hz, &z->jlo,
-                                   &z->jhi, err);
-    if (st)
-        return ds_error_prefix(err, "analysis segment of %zu samples", L);
-    z->seg = ds_large_alloc(L * sizeof *z->seg);
+    size_t L = z->L, kw = ds_kurtogram_work_length(z->nwin);
     z->X = ds_fft_alloc(L);
-    if (!z->seg || !z->X)
+    if (!z->X)
         return ds_error_set(err, DS_ERR_NOMEM, "analysis: segments of %zu samples: out of "
                             "memory", L);
-    st = ds_fft_work_reserve(&z->w, L, err);
+    z->w.piece = z->X; /* a piece's DFT, when a piece is no longer than L */
+    z->w.piece_cap = L;
+    int st = ds_fft_work_reserve(&z->w, L > kw ? L : kw, err);
     if (!st)
         st = ds_welch_init(&z->spec, L, err);
     if (!st)
@@ -157,13 +159,21 @@ static int stream_buffers(ds_analyzer *z, ds_error *err)
 }
 
 /* Phase 1 -> 2: the band from the nwin held samples, their segments, the
- * rest into the segment buffer; the window is freed. */
+ * rest moved to the start of the window's buffer, which becomes the
+ * segment buffer (capwin >= L: W >= L, or nwin > L at the end of the
+ * record). */
 static int start_streaming(ds_analyzer *z, ds_error *err)
 {
-    int st = ds_analysis_band(&z->res, z->win, z->nwin, z->have_freqs ? &z->freqs : NULL,
-                              &z->opt, err);
+    int st = stream_buffers(z, err);
     if (!st)
-        st = stream_buffers(z, err);
+        st = ds_analysis_band(&z->res, &z->w, z->win, z->nwin,
+                              z->have_freqs ? &z->freqs : NULL, &z->opt, err);
+    if (!st) {
+        st = ds_envelope_band_bins(z->L, z->fs, z->res.band_lo_hz, z->res.band_hi_hz, &z->jlo,
+                                   &z->jhi, err);
+        if (st)
+            return ds_error_prefix(err, "analysis segment of %zu samples", z->L);
+    }
     size_t start = 0;
     for (; st == DS_OK && start + z->L <= z->nwin; start += z->hop)
         st = segment(z, z->win + start, err);
@@ -171,8 +181,8 @@ static int start_streaming(ds_analyzer *z, ds_error *err)
         return st;
     z->nseg = z->nwin > start ? z->nwin - start : 0; /* < L */
     if (z->nseg)
-        memcpy(z->seg, z->win + start, z->nseg * sizeof *z->seg);
-    ds_large_free(z->win);
+        memmove(z->win, z->win + start, z->nseg * sizeof *z->win);
+    z->seg = z->win;
     z->win = NULL;
     z->nwin = z->capwin = 0;
     z->streaming = true;

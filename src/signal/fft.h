@@ -80,6 +80,11 @@ typedef struct ds_fft_work {
     fftw_complex *a, *b; /* scratch, cap values each, one block owned through
                             a; contents belong to whichever step is running */
     size_t cap;          /* points in a and in b */
+    fftw_complex *piece; /* borrowed (not freed here), or NULL: a third array of
+                            piece_cap points (64-byte aligned) that the
+                            kurtogram may use for its pieces' DFTs instead of
+                            allocating one (kurtogram.c) */
+    size_t piece_cap;
 } ds_fft_work;
 
 /* An empty work set (no plans, no scratch). */

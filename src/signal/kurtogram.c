@@ -232,7 +232,8 @@ typedef int (*piece_fn)(void *ctx, band_buffer *bb, const fftw_complex *X, size_
  * (sized for the half spectrum of a piece) kept across the pieces.  X, the
  * DFT of the whole x (or NULL), serves a record of one piece.  The pieces'
  * DFTs: the piece copied into w->b (free between the bands), transformed
- * into one array of Lp points reused for every piece. */
+ * into one array of Lp points reused for every piece: w->piece if it holds
+ * Lp points (the streamed analyser's segment DFT), else one of its own. */
 static int for_each_piece(ds_fft_work *w, const double *x, const fftw_complex *X, size_t n,
                           piece_fn fn, void *ctx, ds_error *err)
 {
@@ -247,7 +248,8 @@ static int for_each_piece(ds_fft_work *w, const double *x, const fftw_complex *X
         return st;
     if (pieces == 1 && X)
         return fn(ctx, &bb, X, Lp, err);
-    fftw_complex *Xp = ds_fft_alloc(Lp);
+    bool own = !(w->piece && w->piece_cap >= Lp && w->piece != X);
+    fftw_complex *Xp = own ? ds_fft_alloc(Lp) : w->piece;
     if (!Xp)
         return ds_error_set(err, DS_ERR_NOMEM, "kurtogram: piece of %zu samples: out of memory",
                             Lp);
@@ -261,7 +263,8 @@ static int for_each_piece(ds_fft_work *w, const double *x, const fftw_complex *X
         if (!st)
             st = fn(ctx, &bb, Xp, Lp, err);
     }
-    ds_fft_free(Xp);
+    if (own)
+        ds_fft_free(Xp);
     return st;
 }
 

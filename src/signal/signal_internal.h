@@ -75,9 +75,10 @@ int ds_band_kurtosis_from_record(ds_fft_work *w, const double *x, const fftw_com
 /* ---- steps of an analysis (analysis.c), called by the analyser ---- */
 
 /* The envelope band from the held record x[n] (kurtogram, or the given
- * band's kurtosis) into a->band_* (a->fs set). */
-int ds_analysis_band(ds_analysis *a, const double *x, size_t n, const ds_frequencies *freqs,
-                     const ds_analysis_options *opt, ds_error *err);
+ * band's kurtosis) into a->band_* (a->fs set), in the caller's work set
+ * (its scratch and piece buffer, fft.h; reserved here if too small). */
+int ds_analysis_band(ds_analysis *a, ds_fft_work *w, const double *x, size_t n,
+                     const ds_frequencies *freqs, const ds_analysis_options *opt, ds_error *err);
 
 /* The whole-record spectra of x[n] from its one DFT: a->spectrum, the band,
  * a->envelope (a->fs set). */
