@@ -407,8 +407,9 @@ int ds_analysis_run_with_stats(ds_analysis *a, const double *x, size_t n, double
  *    segment is left out of the spectra (not of the statistics);
  *  - a record of at most L samples (or segment_s = 0) is analysed whole,
  *    exactly as ds_analysis_run always did.
- * Memory: about 60 bytes a sample of the window while it is held, then
- * about 56 bytes a sample of a segment.  One analyser is used from one
+ * Memory: 8 bytes a sample of the window while it is held, then in
+ * addition about 56 bytes a sample of a segment (large buffers in whole
+ * 2 MiB pages, dentsim/alloc.h).  One analyser is used from one
  * thread at a time; several may run at once. */
 typedef struct ds_analyzer ds_analyzer;
 

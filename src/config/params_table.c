@@ -218,7 +218,7 @@ const ds_param ds_params[] = {
        "fraction of a Welch segment shared with the next"),
     AN(kurtogram_window, DS_UNIT_TIME, "10 s", "0 s", "1000 s", 0,
        "the kurtogram chooses the envelope band from this much of the record's start "
-       "(memory 60 bytes a sample of it; 0: the whole record)"),
+       "(held at 8 bytes a sample; 0: the whole record)"),
 };
 
 const size_t ds_params_count = sizeof ds_params / sizeof ds_params[0];

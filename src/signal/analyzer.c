@@ -4,19 +4,24 @@
  * segments of the amplitude and squared-envelope spectra.
  *
  * Two phases.  Until the band is known the samples are held (`win`, at most
- * W of them).  When the window is full — or at the end of a shorter record
- * — the band is chosen from the held samples (the kurtogram by pieces of
- * the window, its buffers freed afterwards), the window's segments are processed, and the samples after
- * its last segment start move into the segment buffer; from then on a
- * segment is processed whenever the buffer holds L samples, and the last
- * L - hop of them stay for the next one.  Invariants: phase 1: nwin <= W,
- * seg unused; phase 2: win freed, nseg < L samples buffered, they are the
- * record from the next segment's start.
+ * W of them, in one buffer of min(expected length, W) samples when the
+ * caller announced the length).  When the window is full — or at the end of
+ * a shorter record — the segment buffers are allocated, the band is chosen
+ * from the held samples in them (the kurtogram by pieces of the window: its
+ * scratch is the segments' work set, its piece DFT the segments' X), the
+ * window's segments are processed, and the samples after its last segment
+ * start move to the front of the window's buffer, which from then on is the
+ * segment buffer; a segment is processed whenever it holds L samples, and
+ * the last L - hop of them stay for the next one.  Invariants: phase 1:
+ * nwin <= W, seg unused; phase 2: win NULL, nseg < L samples buffered, they
+ * are the record from the next segment's start.
  *
- * Memory: the window phase holds W samples (8 bytes each) and, while the
- * band is chosen, the kurtogram's three arrays of a piece (16 bytes a point,
- * DS_KURTOGRAM_PIECE points each); the segment phase L samples, X and two scratch arrays (8 + 3 x 16
- * bytes a sample) and the two Welch sums (8 bytes a bin each).
+ * Memory (ds_large_alloc: buffers of 256 KiB or more in whole 2 MiB pages):
+ * the window phase W samples (8 bytes each); from the band choice on,
+ * X and two scratch arrays of max(L, a kurtogram piece) points (3 x 16 bytes
+ * a point) and the two Welch sums (8 bytes a bin each), with the window's
+ * buffer kept as the segment buffer.  Every buffer is allocated once: each
+ * fresh page costs a page fault (bench/README.md, "Page faults").
  *
  * A segment costs three transforms of L points: its DFT X (which gives the
  * amplitude spectrum through the frequency-domain Hann window, spectrum.c),
