@@ -196,11 +196,13 @@ static int start_streaming(ds_analyzer *z, ds_error *err)
 
 /* The window's capacity after cap samples (0: none yet): first the
  * expected length of the record if known, else 4096 samples, then
- * doubling; never beyond W. */
+ * doubling (at least 4096); never beyond W. */
 static size_t hold_capacity(const ds_analyzer *z, size_t cap)
 {
     size_t next = cap ? (cap <= SIZE_MAX / 2 ? 2 * cap : SIZE_MAX)
                       : (z->expect ? z->expect : 4096);
+    if (cap && next < 4096)
+        next = 4096;
     return next < z->W ? next : z->W;
 }
 

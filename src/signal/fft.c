@@ -78,7 +78,7 @@ int ds_fft_work_reserve(ds_fft_work *w, size_t m, ds_error *err)
      * rounds up to whole huge pages once, not twice */
     size_t off = (m + 3) / 4 * 4;
     ds_fft_free(w->a);
-    w->a = off <= SIZE_MAX / 2 - m ? ds_fft_alloc(off + m) : NULL;
+    w->a = m <= SIZE_MAX / 64 ? ds_fft_alloc(off + m) : NULL;
     w->b = w->a ? w->a + off : NULL;
     w->cap = w->a ? m : 0;
     if (!w->cap)
