@@ -35,13 +35,14 @@ void ds_free(void *p); /* free(p); NULL is a no-op */
  * DS_LARGE_HUGE_BYTES on, a buffer is a mapping of its own rounded up to
  * whole 2 MiB and aligned to 2 MiB, advised for transparent huge pages
  * (madvise MADV_HUGEPAGE) before its first touch: a buffer's first touch
- * is a page fault for each of its pages, and on a virtual machine a 4 KiB
- * fault cost 8.5 us against 110 us for a whole 2 MiB page (0.2 us a 4 KiB
- * of it; bench/README.md, "Page faults"), so a huge page is cheaper in time
- * from about 13 touched pages on, and from 256 KiB on at most 8 times the
- * memory of a buffer, at most 2 MiB more.  Where the kernel grants no huge
- * pages the mapping faults 4 KiB pages as they are touched, as malloc's
- * would. */
+ * is a page fault for each of its pages, and on the project's virtual
+ * machine a 4 KiB fault cost 8.5 us against 0.2-1.8 us a 4 KiB for a whole
+ * 2 MiB page (the upper figure for pages fresh from the host;
+ * bench/README.md, "Page faults": runs of 1 s, whose buffers are 0.4 to
+ * 1.5 MB, took 6 % less CPU with them).  From 256 KiB on the mapping holds
+ * at most 8 times the buffer's bytes, at most 2 MiB + 4 KiB more.  Where
+ * the kernel grants no huge pages the mapping faults 4 KiB pages as they
+ * are touched, as malloc's would. */
 #define DS_LARGE_HUGE_BYTES ((size_t)256 << 10)
 void *ds_large_alloc(size_t bytes);
 void ds_large_free(void *p); /* NULL is a no-op */
