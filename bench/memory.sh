@@ -27,8 +27,14 @@ ANALYZE=${ANALYZE:-1}
 W=$(mktemp -d "${TMPDIR:-/tmp}/dentsim-memory.XXXXXX")
 trap 'rm -rf "$W"' EXIT
 
-# measure PROGRAM ARGS...: "peak_KiB cpu_s" of one run (GNU time).
+# measure PROGRAM ARGS...: "peak_KiB cpu_s" of one run (GNU time).  The
+# previous run's output is removed first, outside the timed process: with
+# --force the run itself would delete it, and unlinking a just-written
+# signal.csv's dirty pages costs the process per simulated second of the
+# previous run (6 % of a 10 s run's CPU samples; bench/README.md, "Page
+# faults").
 measure() {
+  rm -rf "$W/run" "$W/run".*
   /usr/bin/time -f "%M %U %S" -o "$W/time" "$@" >/dev/null 2>"$W/stderr" \
     || { echo "failed: $* ($(tail -1 "$W/stderr"))" >&2; echo "nan nan"; return; }
   awk '{printf "%s %.3f\n", $1, $2 + $3}' "$W/time"
@@ -47,7 +53,7 @@ median_of() {
 table() { # PROGRAM LABEL DURATIONS
   local prog=$1 label=$2 durations=$3
   read -r p0 c0 < <(median_of "$REPEAT" "$prog" run --set "simulation.duration=0.01 s" \
-                      --set output.plots=off -o "$W/run" --force)
+                      --set output.plots=off -o "$W/run")
   echo
   echo "### $label: \`dentsim run --set simulation.duration=D --set output.plots=off\`"
   echo
@@ -59,7 +65,7 @@ table() { # PROGRAM LABEL DURATIONS
     local r=$REPEAT
     awk -v d="$d" 'BEGIN {exit !(d >= 100)}' && r=1
     read -r p c < <(median_of "$r" "$prog" run --set "simulation.duration=$d s" \
-                      --set output.plots=off -o "$W/run" --force)
+                      --set output.plots=off -o "$W/run")
     awk -v d="$d" -v p="$p" -v c="$c" -v c0="$c0" 'BEGIN {
       printf "| %g s | %.1f | %.2f | %.4f | %.4f |\n", d, p / 1024, c, c / d, (c - c0) / d }'
     rm -rf "$W/run"
