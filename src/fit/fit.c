@@ -195,6 +195,33 @@ static double vertex(const trials *t, const int *idx, const double *S)
     return exp(x);
 }
 
+/* sum_j (a_j - A_j)^2 / sum_j (A_j - mean A)^2: a resample's average a[m]
+ * against the full one A[m], in the units of the misfit S. */
+static double resample_spread(const double *A, const double *a, size_t m)
+{
+    double mu = 0.0, num = 0.0, den = 0.0;
+    for (size_t j = 0; j < m; j++)
+        mu += A[j];
+    mu /= (double)m;
+    for (size_t j = 0; j < m; j++) {
+        num += (a[j] - A[j]) * (a[j] - A[j]);
+        den += (A[j] - mu) * (A[j] - mu);
+    }
+    return den > 0.0 ? num / den : 0.0;
+}
+
+/* The misfit of the trial at D (the fit's D is one), else the least. */
+static double misfit_at(const trials *t, double D)
+{
+    double best = 2.0;
+    for (int i = 0; i < t->n; i++) {
+        if (t->D[i] == D)
+            return t->S[i];
+        best = fmin(best, t->S[i]);
+    }
+    return best;
+}
+
 /* The bootstrap interval over passages (dentsim/fit.h) around D. */
 static int bootstrap(const trials *t, const fit_passages *fp, const ds_fit_options *opt,
                      double r_fs, const double band[2], double D, double step, double out[2],
@@ -209,6 +236,7 @@ static int bootstrap(const trials *t, const fit_passages *fp, const ds_fit_optio
     int idx[FIT_MAX_TRIALS];
     double S[FIT_MAX_TRIALS];
     int st = DS_OK;
+    double noise = 0.0; /* mean of the resamples' spread, in units of S */
     if (!Db || !a || !pick || !rng)
         st = ds_error_set(err, DS_ERR_NOMEM, "fit: out of memory for the bootstrap");
     if (!st) {
@@ -218,7 +246,7 @@ static int bootstrap(const trials *t, const fit_passages *fp, const ds_fit_optio
         for (b = 0; b < B; b++) {
             for (size_t i = 0; i < np; i++)
                 pick[i] = (size_t)gsl_rng_uniform_int(rng, np);
-            st = ds_fit_average(fp, pick, np, r_fs, band, scratch, a, err);
+            st = ds_fit_average(fp, pick, np, r_fs, band, NULL, 0, scratch, a, err);
             if (st)
                 break;
             for (int i = 0; i < t->n; i++) {
@@ -226,11 +254,17 @@ static int bootstrap(const trials *t, const fit_passages *fp, const ds_fit_optio
                 S[i] = ds_fit_misfit(a, t->B[i], m, lround(t->shift[i]), 3, &fm);
             }
             Db[b] = vertex(t, idx, S);
+            noise += resample_spread(t->a, a, m) / B;
         }
     }
     if (!st) {
         qsort(Db, (size_t)B, sizeof *Db, cmp_double);
         double lo = Db[(size_t)floor(0.025 * (B - 1))], hi = Db[(size_t)ceil(0.975 * (B - 1))];
+        /* the residual beyond what the passages' noise explains: the
+         * percentiles' spread in ln D scaled by sqrt(S(D) / noise) */
+        double s = sqrt(fmax(1.0, misfit_at(t, D) / fmax(noise, 1e-300)));
+        lo = fmax(D * pow(lo / D, s), t->D[idx[0]]);
+        hi = fmin(D * pow(hi / D, s), t->D[idx[t->n - 1]]);
         /* the timing resolution: half a sample of travel */
         double q = 0.5 * step;
         out[0] = fmin(lo, D - q);
@@ -329,6 +363,9 @@ static int model_stage(ds_fit_result *r, const fit_passages *fp, fit_model *fm,
     t->fm = fm;
     fm->band[0] = r->band_hz[0];
     fm->band[1] = r->band_hz[1];
+    /* the model's passages smeared as the recording's are (§14.3) */
+    fm->kernel = fp->kernel;
+    fm->kw = fp->kw;
     int runs = fm->runs;
     double dmax = 0.98 * ds_fit_model_max_diameter(fm);
     /* from half a sample of travel (or 20 um) to half the ball spacing */
@@ -381,7 +418,7 @@ static int fit_in_band(ds_fit_result *r, const double *x, size_t n, double P, fi
             st = ds_error_set(err, DS_ERR_NOMEM, "fit: out of memory");
     }
     if (!st)
-        st = ds_fit_average(&fp, NULL, fp.n_pass, fs, r->band_hz, r->averaged + fp.m,
+        st = ds_fit_average(&fp, NULL, fp.n_pass, fs, r->band_hz, NULL, 0, r->averaged + fp.m,
                             r->averaged, err);
     if (!st) {
         size_t exit_index;

@@ -22,6 +22,8 @@ typedef struct fit_passages {
     double *w;     /* the same rows of the band-limited waveform, or NULL; owned */
     size_t n_pass; /* passages kept */
     size_t m;      /* samples a passage */
+    double *kernel; /* the lag kernel K(d), d = -kw..kw (index d + kw), sum 1; owned */
+    long kw;        /* its half-width, samples: 2 w, w the lags' half-range */
 } fit_passages;
 
 /* The period (samples) in [0.98 p0, 1.02 p0] whose fold of env[n] has the
@@ -51,9 +53,17 @@ static inline double ds_fit_noise_kappa(double fs, const double band[2])
 
 /* The averaged passage out[m] of rows pick[0..count-1] (NULL: all): the
  * envelope over band of the mean waveform when fp holds the waveform, else
- * the mean envelope.  scratch: m values. */
+ * the mean envelope; with kernel (NULL: none, else 2 kw + 1 values) that
+ * mean smeared by it first (ds_fit_smear).  scratch: 2 m values (m
+ * without kernel). */
 int ds_fit_average(const fit_passages *fp, const size_t *pick, size_t count, double fs,
-                   const double band[2], double *scratch, double *out, ds_error *err);
+                   const double band[2], const double *kernel, long kw, double *scratch,
+                   double *out, ds_error *err);
+
+/* x[j] <- sum_d K(d) x[(j + d) mod m], d = -kw..kw (K indexed d + kw): the
+ * periodic passage x[m] smeared as the alignment's lag posteriors smear the
+ * recording's (dentsim/fit.h).  scratch: m values. */
+void ds_fit_smear(double *x, size_t m, const double *K, long kw, double *scratch);
 
 /* out[m] = mean of the rows pick[0..count-1] (pick NULL: all rows). */
 void ds_fit_passages_mean(const fit_passages *fp, const size_t *pick, size_t count, double *out);
@@ -93,6 +103,8 @@ typedef struct fit_model {
     size_t m;
     int column;                /* output column of cfg's channel */
     bool coherent;             /* average the waveform, then take its envelope */
+    const double *kernel;      /* the recording's lag kernel in band, or NULL; borrowed */
+    long kw;                   /* its half-width, samples */
     ds_envelope_cache *cache;  /* owned */
     int runs;                  /* simulations made */
     int n_sig;                 /* runs kept */

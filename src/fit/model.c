@@ -158,7 +158,8 @@ int ds_fit_model_passage(fit_model *fm, double D, double *b, ds_error *err)
         st = ds_error_set(err, DS_ERR_NUMERIC, "fit: model passage of %zu samples, not %zu",
                           fp.m, fm->m);
     if (!st)
-        st = ds_fit_average(&fp, NULL, fp.n_pass, fm->fs, fm->band, env, b, err);
+        st = ds_fit_average(&fp, NULL, fp.n_pass, fm->fs, fm->band, fm->kernel, fm->kw, env, b,
+                            err);
     ds_fit_passages_free(&fp);
     free(env);
     ds_vec_free(&own);

@@ -204,6 +204,33 @@ static void lag_rows(const lag_em *e, double *rows, const double *src, const lon
     }
 }
 
+/* The lag kernel K(d) = sum_k g_k r_k(mode_k + d) / sum_k g_k into
+ * K[2 nl - 1]: how the weighting by the posteriors spreads a passage about
+ * its most likely lag (a fractional lag split between two integer lags
+ * included), each passage counted by its amplitude in the mean, g_k =
+ * sqrt(L_k(mode_k)) (the norm of its best positive multiple of t_k: an
+ * inner-race passage out of the load zone, spread wide, adds little to the
+ * mean and so to its smear).  A delta when no passage has an amplitude. */
+static void lag_kernel(const lag_em *e, double *K)
+{
+    size_t nk = 2 * e->nl - 1;
+    double total = 0.0;
+    memset(K, 0, nk * sizeof *K);
+    for (size_t k = 0; k < e->np; k++) {
+        const double *r = e->r + k * e->nl, *L = e->L + k * e->nl;
+        size_t mode = 0;
+        for (size_t li = 1; li < e->nl; li++)
+            if (r[li] > r[mode])
+                mode = li;
+        double g = isfinite(L[mode]) && L[mode] > 0.0 ? sqrt(L[mode]) : 0.0;
+        total += g;
+        for (size_t li = 0; li < e->nl; li++)
+            K[li + e->nl - 1 - mode] += g * r[li];
+    }
+    for (size_t i = 0; i < nk; i++)
+        K[i] = total > 0.0 ? K[i] / total : (i == e->nl - 1);
+}
+
 #define FIT_EM_ROUNDS 8 /* EM rounds: pi and the weights settle in 3-5 */
 
 static void mean_rows(const double *rows, size_t m, const size_t *pick, size_t count, double *out);
@@ -228,6 +255,8 @@ static int align(fit_passages *fp, const double *env, const double *wave, size_t
     }
     if (!st && wave)
         lag_rows(&e, fp->w, wave, start);
+    if (!st)
+        lag_kernel(&e, fp->kernel);
     free(e.pi), free(e.L), free(e.r), free(e.mean), free(e.t);
     return st;
 }
@@ -252,9 +281,11 @@ int ds_fit_passages_cut(fit_passages *fp, const double *env, const double *wave,
     long *start = malloc(count * sizeof *start);
     fp->p = malloc(count * m * sizeof *fp->p);
     fp->w = wave ? malloc(count * m * sizeof *fp->w) : NULL;
-    if (!start || !fp->p || (wave && !fp->w)) {
-        free(start), free(fp->p), free(fp->w);
-        fp->p = fp->w = NULL;
+    fp->kw = 2 * w;
+    fp->kernel = malloc((size_t)(2 * fp->kw + 1) * sizeof *fp->kernel);
+    if (!start || !fp->p || (wave && !fp->w) || !fp->kernel) {
+        free(start), free(fp->p), free(fp->w), free(fp->kernel);
+        fp->p = fp->w = fp->kernel = NULL;
         return ds_error_set(err, DS_ERR_NOMEM, "fit: out of memory for %zu passages", count);
     }
     fp->n_pass = count;
@@ -291,6 +322,7 @@ void ds_fit_passages_free(fit_passages *fp)
         return;
     free(fp->p);
     free(fp->w);
+    free(fp->kernel);
     memset(fp, 0, sizeof *fp);
 }
 
@@ -299,13 +331,35 @@ void ds_fit_passages_mean(const fit_passages *fp, const size_t *pick, size_t cou
     mean_rows(fp->p, fp->m, pick, count, out);
 }
 
+void ds_fit_smear(double *x, size_t m, const double *K, long kw, double *scratch)
+{
+    memset(scratch, 0, m * sizeof *scratch);
+    for (long d = -kw; d <= kw; d++) {
+        double q = K[d + kw];
+        if (q == 0.0)
+            continue;
+        /* (j + d) mod m, d possibly beyond m for very short passages */
+        size_t off = (size_t)(((d % (long)m) + (long)m) % (long)m);
+        for (size_t j = 0; j < m; j++) {
+            size_t i = j + off;
+            scratch[j] += q * x[i < m ? i : i - m];
+        }
+    }
+    memcpy(x, scratch, m * sizeof *x);
+}
+
 int ds_fit_average(const fit_passages *fp, const size_t *pick, size_t count, double fs,
-                   const double band[2], double *scratch, double *out, ds_error *err)
+                   const double band[2], const double *kernel, long kw, double *scratch,
+                   double *out, ds_error *err)
 {
     if (!fp->w) {
         mean_rows(fp->p, fp->m, pick, count, out);
+        if (kernel)
+            ds_fit_smear(out, fp->m, kernel, kw, scratch);
         return DS_OK;
     }
     mean_rows(fp->w, fp->m, pick, count, scratch);
+    if (kernel)
+        ds_fit_smear(scratch, fp->m, kernel, kw, scratch + fp->m);
     return ds_band_envelope(out, NULL, scratch, fp->m, fs, band[0], band[1], err);
 }
