@@ -34,14 +34,13 @@ sized() {
     || fail "$name: interval [$lo, $hi] m misses ${d} mm"
 }
 
-FITARGS= INTERVAL=no
-# with 1 % slip at 48 kHz the diameter comes out 2 % long (1.022 mm,
-# interval 1.002-1.039 mm), beyond the bootstrap's interval; the likely
-# cause, the lags' posterior spreading the passages by 0.6 sample (rms)
-# where the model's are not spread, is docs/model.md §14.4's: the diameter
-# is checked, the interval is not
+FITARGS= INTERVAL=yes
+# with 1 % slip at 48 kHz the diameter comes out 2 % long (1.021 mm) beyond
+# the bootstrap's percentiles (the slip's ringing from the neighbouring
+# passages, which the model without slip does not average away); the
+# interval is scaled by sqrt(S / noise) where the residual exceeds the
+# passages' noise (docs/model.md §14.4): 1.000-1.042 mm, the check restored
 sized outer_2dof_48k_1mm_slip_20dB 1 outer 2dof 48 0.01 20dB
-INTERVAL=yes
 sized inner_5dof_12k_2mm 2 inner 5dof 12 0 off
 sized outer_2dof_48k_0.2mm 0.2 outer 2dof 48 0 off
 # the failure classes of the passages' alignment (docs/model.md §14.1),
@@ -54,6 +53,10 @@ sized inner_2dof_12k_2mm_slip_20dB 2 inner 2dof 12 0.01 20dB
 sized inner_2dof_48k_1mm_slip_20dB 1 inner 2dof 48 0.01 20dB
 # the 5-DOF slow modes below fs/32, which slip smears (1.055 mm, 1.037-1.073)
 sized outer_5dof_48k_1mm_slip_20dB 1 outer 5dof 48 0.01 20dB
+# at 0 dB the lags' posteriors spread the recording's passages, which the
+# model's are not: sized 1.119 mm (interval 0.228-1.242) until the model's
+# average was smeared by the recording's lag kernel (docs/model.md §14.3)
+sized outer_5dof_12k_1mm_slip_0dB 1 outer 5dof 12 0.01 0dB
 FITARGS="--shape rectangular" INTERVAL=yes
 sized rectangular_outer_5dof_48k_0.5mm 0.5 outer 5dof 48 0 off --set dent.shape=rectangular
 

@@ -2,7 +2,9 @@
  * band envelope of an amplitude-modulated tone is its modulation; a shifted,
  * scaled and lifted copy of a passage is matched with its shift, gain and
  * floor; two impulses are found at their separation; a pulse train's period
- * is found from a nominal 0.4 % off. */
+ * is found from a nominal 0.4 % off; a Gaussian smeared by a Gaussian kernel
+ * is the Gaussian of the summed variances; passages at whole-sample lags
+ * have the delta for their lag kernel. */
 #include <math.h>
 #include <stdbool.h>
 #include <stdlib.h>
@@ -157,6 +159,62 @@ static void alignment_of_jittered_passages(void)
     free(strong), free(weak), free(e);
 }
 
+/* A periodic Gaussian of sd 3 samples smeared by a sampled, normalised
+ * Gaussian kernel of sd 2 is the Gaussian of sd sqrt(13), its peak scaled by
+ * 3 / sqrt(13) (sums of sampled Gaussians of sd >= 2 are their integrals to
+ * ~exp(-2 pi^2 sd^2)); the passage wraps around. */
+static void smear_of_gaussian(void)
+{
+    size_t m = 64;
+    long kw = 12;
+    double x[64], want[64], scratch[64], K[25], z = 0.0;
+    for (long d = -kw; d <= kw; d++)
+        z += K[d + kw] = bump((double)d, 0.0, 2.0);
+    for (long d = -kw; d <= kw; d++)
+        K[d + kw] /= z;
+    double s = sqrt(13.0), err = 0.0;
+    for (size_t j = 0; j < m; j++) {
+        /* centred at 2: the smear reaches across the wrap */
+        x[j] = want[j] = 0.0;
+        for (int w = -1; w <= 1; w++) {
+            x[j] += bump((double)j + 64.0 * w, 2.0, 3.0);
+            want[j] += 3.0 / s * bump((double)j + 64.0 * w, 2.0, s);
+        }
+    }
+    ds_fit_smear(x, m, K, kw, scratch);
+    for (size_t j = 0; j < m; j++)
+        err = fmax(err, fabs(x[j] - want[j]));
+    check_abs("Gaussian sd 3 smeared by Gaussian sd 2: the Gaussian sd sqrt 13", err, 0.0, 1e-9);
+}
+
+/* The lag kernel of passages of period 100 (a pulse of sd 1.5 samples on a
+ * floor of 1, noise sd 0.05) at whole-sample lags -3..3: each is aligned
+ * exactly, so K is the delta (and sums to 1). */
+static void lag_kernel_of_whole_lags(void)
+{
+    size_t n = 40000, P = 100;
+    double *e = malloc(n * sizeof *e);
+    unsigned long long rng = 11;
+    for (size_t i = 0; i < n; i++)
+        e[i] = 1.0 + 0.05 * gauss(&rng);
+    for (size_t k = 0; (k + 1) * P < n; k++) {
+        double lag = (double)((long)(k % 7) - 3);
+        for (int j = -10; j <= 10; j++)
+            e[k * P + 50 + (size_t)j] += bump((double)j, lag, 1.5);
+    }
+    fit_passages fp;
+    ds_error err;
+    int st = ds_fit_passages_cut(&fp, e, NULL, n, (double)P, 1.0, 8, &err);
+    check_int("passages cut", st, DS_OK);
+    double ksum = 0.0;
+    for (long d = -fp.kw; d <= fp.kw; d++)
+        ksum += fp.kernel[d + fp.kw];
+    check_abs("lag kernel: sums to 1", ksum, 1.0, 1e-12);
+    check_abs("whole-sample lags: the kernel is the delta", fp.kernel[fp.kw], 1.0, 1e-6);
+    ds_fit_passages_free(&fp);
+    free(e);
+}
+
 int main(void)
 {
     band_envelope_of_am_tone();
@@ -164,5 +222,7 @@ int main(void)
     events_two_impulses();
     period_of_pulse_train();
     alignment_of_jittered_passages();
+    smear_of_gaussian();
+    lag_kernel_of_whole_lags();
     return check_summary();
 }

@@ -41,7 +41,11 @@
  * load-zone centre, with cfg's first dent's depth and shoulder height, the
  * shoulder crest at the same distance outside the rim (s_s - a kept), over
  * 2 passages (outer race) or one revolution of the shaft (inner race), and
- * folds it as the recording: B_j(D).  The misfit is
+ * folds it as the recording, its mean waveform smeared (circularly) by the
+ * recording's lag kernel K(d) = sum_k g_k r_k(mode_k + d) / sum_k g_k
+ * (g_k = sqrt L_k at the mode: the passage's amplitude in the mean), the
+ * spread the posteriors give the recording's passages and not the model's:
+ * B_j(D).  The misfit is
  *     S(D) = min over g, c, tau of
  *            sum_j (A_j - g B(j - tau; D) - c)^2 / sum_j (A_j - mean A)^2
  * (free gain g > 0 and floor c: the transfer path and the noise floor are
@@ -59,7 +63,11 @@
  * of the aligned passages give averaged passages A^b; each is fitted over
  * the diameters already simulated (S^b at each, the minimum of the parabola
  * through the best three), and the interval is the 2.5 and 97.5 percentiles
- * of the D^b, widened to include D +- v_d / (2 f_s), half a sample of
+ * of the D^b, their distances from D in ln D scaled by
+ * sqrt(max(1, S(D) / N)), N the mean over resamples of
+ * sum_j (A^b_j - A_j)^2 / sum_j (A_j - mean A)^2 (a residual beyond the
+ * passages' noise: what the model misses, which the bootstrap does not
+ * see), and widened to include D +- v_d / (2 f_s), half a sample of
  * travel (the recording's passages and the model's sample the events at
  * different phases within a sample, and the passages are aligned to whole
  * samples: the bootstrap sees the noise, not this).
