@@ -65,8 +65,9 @@ extern "C" {
 /* Deflate level of fixed datasets: 1, the fastest that compresses (a
  * simulated signal's mantissas are noise: higher levels gain little). */
 #define DS_H5_DEFLATE_LEVEL 1
-/* Target bytes of one chunk (256 KiB: inside HDF5's default 1 MiB chunk
- * cache, large enough that per-chunk overhead is negligible). */
+/* Target bytes of one chunk (64 KiB: 8192 doubles of a column; chunks are
+ * written whole with H5Dwrite_chunk, so HDF5's chunk cache never holds
+ * them, and a reader's partial read inflates at most 64 KiB too much). */
 #define DS_H5_CHUNK_BYTES (64u * 1024u)
 
 typedef struct ds_h5file ds_h5file; /* an open file being written */
