@@ -100,24 +100,41 @@ static double gauss(unsigned long long *state)
     return sqrt(-2.0 * log(u[0])) * cos(2 * M_PI * u[1]);
 }
 
+/* A squared envelope of n samples: a floor of 1 with Gaussian noise of sd
+ * `noise` (seeded by `seed`), and in every `step`-th passage of period P a
+ * pulse of sd `sd` samples at 50 + lag(k) (the noise is drawn first, then
+ * the lags, from the same generator).  Caller frees. */
+static double *pulse_train(size_t n, size_t P, double noise, unsigned long long seed, size_t step,
+                           double sd, double (*lag)(size_t k, unsigned long long *rng))
+{
+    double *e = malloc(n * sizeof *e);
+    unsigned long long rng = seed;
+    for (size_t i = 0; i < n; i++)
+        e[i] = 1.0 + noise * gauss(&rng);
+    for (size_t k = 0; (k + 1) * P < n; k += step) {
+        double c = lag(k, &rng);
+        for (int j = -10; j <= 10; j++)
+            e[k * P + 50 + (size_t)j] += bump((double)j, c, sd);
+    }
+    return e;
+}
+
 /* Passages of period 100 samples, each pulse displaced by a known lag of up
  * to 4 samples (slip), every other passage without a pulse (the inner race
  * out of the load zone), noise of 0.1 on a floor of 1: the passages with a
  * pulse line up (their mean is the pulse, to the noise), and those without
  * one are not aligned onto their own noise (no pulse-shaped bump: the
  * template bias a hard best-lag choice makes). */
+static double slip_lag(size_t k, unsigned long long *rng)
+{
+    (void)k;
+    return fmin(fmax(1.5 * gauss(rng), -4.0), 4.0);
+}
+
 static void alignment_of_jittered_passages(void)
 {
     size_t n = 60000, P = 100;
-    double *e = malloc(n * sizeof *e);
-    unsigned long long rng = 7;
-    for (size_t i = 0; i < n; i++)
-        e[i] = 1.0 + 0.1 * gauss(&rng);
-    for (size_t k = 0; (k + 1) * P < n; k += 2) {
-        double lag = fmin(fmax(1.5 * gauss(&rng), -4.0), 4.0);
-        for (int j = -10; j <= 10; j++)
-            e[k * P + 50 + (size_t)j] += bump((double)j, lag, 2.0);
-    }
+    double *e = pulse_train(n, P, 0.1, 7, 2, 2.0, slip_lag);
     fit_passages fp;
     ds_error err;
     int st = ds_fit_passages_cut(&fp, e, NULL, n, (double)P, 1.0, 8, &err);
@@ -190,18 +207,16 @@ static void smear_of_gaussian(void)
 /* The lag kernel of passages of period 100 (a pulse of sd 1.5 samples on a
  * floor of 1, noise sd 0.05) at whole-sample lags -3..3: each is aligned
  * exactly, so K is the delta (and sums to 1). */
+static double whole_lag(size_t k, unsigned long long *rng)
+{
+    (void)rng;
+    return (double)((long)(k % 7) - 3);
+}
+
 static void lag_kernel_of_whole_lags(void)
 {
     size_t n = 40000, P = 100;
-    double *e = malloc(n * sizeof *e);
-    unsigned long long rng = 11;
-    for (size_t i = 0; i < n; i++)
-        e[i] = 1.0 + 0.05 * gauss(&rng);
-    for (size_t k = 0; (k + 1) * P < n; k++) {
-        double lag = (double)((long)(k % 7) - 3);
-        for (int j = -10; j <= 10; j++)
-            e[k * P + 50 + (size_t)j] += bump((double)j, lag, 1.5);
-    }
+    double *e = pulse_train(n, P, 0.05, 11, 1, 1.5, whole_lag);
     fit_passages fp;
     ds_error err;
     int st = ds_fit_passages_cut(&fp, e, NULL, n, (double)P, 1.0, 8, &err);
