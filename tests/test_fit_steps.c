@@ -230,6 +230,42 @@ static void lag_kernel_of_whole_lags(void)
     free(e);
 }
 
+/* Noiseless records (what the model's own runs are) of 2 to 40 passages,
+ * pulses at fractional lags in -4..4: the lag weights must stay finite
+ * (a prior left one-hot by a noise variance near 0 once turned a passage
+ * whose best lag it had left into 0/0). */
+static void noiseless_fractional_lags(void)
+{
+    int bad = 0, tried = 0;
+    for (size_t np = 2; np <= 40; np++)
+        for (unsigned seed = 1; seed <= 30; seed++) {
+            size_t P = 100, n = (np + 2) * P;
+            double *e = calloc(n, sizeof *e);
+            unsigned s = seed * 2654435761u + (unsigned)np;
+            for (size_t k = 0; (k + 1) * P < n; k++) {
+                s = s * 1103515245u + 12345u;
+                double c = ((double)(s >> 8) / 16777216.0 - 0.5) * 8.0;
+                for (int j = -10; j <= 10; j++)
+                    e[k * P + 50 + (size_t)j] += bump((double)j, c, 2.0);
+            }
+            fit_passages fp;
+            ds_error err;
+            if (ds_fit_passages_cut(&fp, e, NULL, n, (double)P, 4.0, 1, &err) == DS_OK) {
+                tried++;
+                bool finite = true;
+                for (size_t i = 0; i < fp.n_pass * fp.m; i++)
+                    finite = finite && isfinite(fp.p[i]);
+                for (long d = 0; d <= 2 * fp.kw; d++)
+                    finite = finite && isfinite(fp.kernel[d]);
+                bad += !finite;
+                ds_fit_passages_free(&fp);
+            }
+            free(e);
+        }
+    check_int("noiseless records cut", tried > 1000, 1);
+    check_int("noiseless records with a non-finite passage or kernel", bad, 0);
+}
+
 int main(void)
 {
     band_envelope_of_am_tone();
@@ -239,5 +275,6 @@ int main(void)
     alignment_of_jittered_passages();
     smear_of_gaussian();
     lag_kernel_of_whole_lags();
+    noiseless_fractional_lags();
     return check_summary();
 }

@@ -170,8 +170,12 @@ static void lag_weights(lag_em *e, double sigma2)
     memset(pi_new, 0, e->nl * sizeof *pi_new);
     for (size_t k = 0; k < e->np; k++) {
         double *L = e->L + k * e->nl, *r = e->r + k * e->nl, top = -INFINITY, z = 0.0;
+        /* the largest score where the prior is not 0: a top at a lag the
+         * prior has left (noiseless records make pi one-hot) would underflow
+         * every weight, 0/0 */
         for (size_t li = 0; li < e->nl; li++)
-            top = fmax(top, L[li]);
+            if (e->pi[li] > 0.0)
+                top = fmax(top, L[li]);
         for (size_t li = 0; li < e->nl; li++) {
             r[li] = isfinite(L[li]) && e->pi[li] > 0.0 ? e->pi[li] * exp(scale * (L[li] - top))
                                                        : 0.0;
