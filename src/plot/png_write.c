@@ -92,7 +92,7 @@ static int idat_stream(unsigned char *px, size_t stride, size_t cap, int w, int 
                        unsigned char **z, unsigned char **zown, size_t *zn)
 {
     size_t n = (size_t)h * ((size_t)w * 3u + 1u);
-    unsigned char *rows = stride > (size_t)w * 3u ? ds_malloc(8u * (size_t)w) : NULL;
+    unsigned char *rows = ds_malloc(8u * (size_t)w);
     struct libdeflate_compressor *c = rows ? libdeflate_alloc_compressor(1) : NULL;
     *z = *zown = NULL;
     *zn = 0;
@@ -124,8 +124,8 @@ int ds_png_write_rgb24(FILE *fp, unsigned char *px, size_t stride, size_t cap, i
 {
     unsigned char *z, *zown;
     size_t zn;
-    if (w <= 0 || h <= 0 || cap < stride * (size_t)h)
-        return -1;
+    if (w <= 0 || h <= 0 || stride < 4u * (size_t)w || cap / stride < (size_t)h)
+        return -1; /* filter_up reads 4 w bytes of each row */
     if (idat_stream(px, stride, cap, w, h, &z, &zown, &zn) != 0)
         return -2;
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);

@@ -149,12 +149,14 @@ static int segment(ds_analyzer *z, const double *x, ds_error *err)
 static int stream_buffers(ds_analyzer *z, ds_error *err)
 {
     size_t L = z->L, kw = ds_kurtogram_work_length(z->nwin);
-    z->X = ds_fft_alloc(L);
+    size_t piece = z->nwin < DS_KURTOGRAM_PIECE ? z->nwin : DS_KURTOGRAM_PIECE;
+    size_t nx = L > piece ? L : piece; /* X doubles as a kurtogram piece's DFT */
+    z->X = ds_fft_alloc(nx);
     if (!z->X)
         return ds_error_set(err, DS_ERR_NOMEM, "analysis: segments of %zu samples: out of "
                             "memory", L);
-    z->w.piece = z->X; /* a piece's DFT, when a piece is no longer than L */
-    z->w.piece_cap = L;
+    z->w.piece = z->X;
+    z->w.piece_cap = nx;
     int st = ds_fft_work_reserve(&z->w, L > kw ? L : kw, err);
     if (!st)
         st = ds_welch_init(&z->spec, L, err);

@@ -58,7 +58,11 @@ size_t ds_fft_fast_size(size_t n);
 
 /* ---- a caller's plans and scratch -------------------------------------- */
 
-#define DS_FFT_PLANS_MAX 16
+/* Enough for the deepest kurtogram (DS_KURTOGRAM_MAX_ROWS band lengths, a
+ * mix of 2^k and 5 2^k) run in an analysis's work set, its piece's forward
+ * plan and the segments' forward and backward plans (kurtogram.c asserts
+ * it): a full set re-plans on every call, in the segments' hot path. */
+#define DS_FFT_PLANS_MAX 32
 
 /* What one caller (an analysis) keeps for its transforms, used from one
  * thread at a time (the set itself is not locked; only planning and

@@ -34,6 +34,9 @@
 #include <string.h>
 #include "dentsim/alloc.h"
 
+_Static_assert(DS_FFT_PLANS_MAX >= DS_KURTOGRAM_MAX_ROWS + 3,
+               "an analysis's work set holds every band plan, the piece's and the segments' two");
+
 /* Whether n has no prime factor above 7 (FFTW's codelets cover 2 to 7). */
 static bool smooth7(size_t n)
 {
