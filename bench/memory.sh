@@ -68,7 +68,6 @@ table() { # PROGRAM LABEL DURATIONS
                       --set output.plots=off -o "$W/run")
     awk -v d="$d" -v p="$p" -v c="$c" -v c0="$c0" 'BEGIN {
       printf "| %g s | %.1f | %.2f | %.4f | %.4f |\n", d, p / 1024, c, c / d, (c - c0) / d }'
-    rm -rf "$W/run"
   done
 }
 

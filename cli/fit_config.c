@@ -5,7 +5,6 @@
  * --channel/--var names), then --set.
  * The dent is not taken from the summary: its size is what is estimated,
  * and its depth and shoulder stay assumptions (docs/model.md §14). */
-#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <sys/stat.h>
@@ -16,32 +15,7 @@
 #include "cli.h"
 #include "dentsim/input_file.h"
 #include "dentsim/params.h"
-
-#define FIT_SUMMARY_MAX (16ull << 20)
-
-/* The whole of path as a NUL-terminated string (caller frees), or NULL
- * with the reason in err. */
-static char *read_text(const char *path, ds_error *err)
-{
-    int fd;
-    uint64_t size;
-    if (ds_input_open(path, path, "a summary", FIT_SUMMARY_MAX, &fd, &size, err))
-        return NULL;
-    char *buf = malloc((size_t)size + 1);
-    size_t got = 0;
-    ssize_t r = 1;
-    while (buf && got < (size_t)size &&
-           ((r = read(fd, buf + got, (size_t)size - got)) > 0 || (r < 0 && errno == EINTR)))
-        got += r > 0 ? (size_t)r : 0;
-    close(fd);
-    if (!buf || r < 0) {
-        free(buf);
-        ds_error_set(err, buf ? DS_ERR_IO : DS_ERR_NOMEM, "cannot read %s", path);
-        return NULL;
-    }
-    buf[got] = '\0';
-    return buf;
-}
+#include "dentsim/recording.h"
 
 /* output.channel = the column the recording reader takes from a run
  * directory: `column` when given, else the summary's config.output.channel
@@ -72,8 +46,7 @@ int cli_fit_config(ds_config *cfg, const cli_opts *o, const char *file, const ch
     if (!st && stat(file, &sb) == 0 && S_ISDIR(sb.st_mode) &&
         snprintf(path, sizeof path, "%s/summary.json", file) < (int)sizeof path &&
         access(path, F_OK) == 0) {
-        char *text = read_text(path, &err);
-        st = text ? DS_OK : err.status;
+        char *text = ds_input_read_text(path, "a summary", DS_SUMMARY_MAX_BYTES, &st, &err);
         for (size_t i = 0; !st && i < sizeof sections / sizeof sections[0]; i++)
             st = ds_config_set_from_json(cfg, text, sections[i], path, &err);
         if (!st)

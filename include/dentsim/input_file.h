@@ -29,6 +29,13 @@ extern "C" {
 int ds_input_open(const char *path, const char *label, const char *kind, uint64_t max_bytes,
                   int *fd, uint64_t *size, ds_error *err);
 
+/* The whole of path (opened as ds_input_open does, labelled by its path)
+ * as a NUL-terminated string the caller frees; NULL with the status in *st
+ * and the reason in err (ds_input_open's, out of memory, or "cannot read
+ * PATH: <reason>"). */
+char *ds_input_read_text(const char *path, const char *kind, uint64_t max_bytes, int *st,
+                         ds_error *err);
+
 #ifdef __cplusplus
 }
 #endif

@@ -43,6 +43,9 @@ extern "C" {
 
 #define DS_RECORDING_MAX_MIB 256
 #define DS_RECORDING_MAX_BYTES ((unsigned long long)DS_RECORDING_MAX_MIB << 20)
+/* The largest run directory's summary.json read, bytes (its reader here and
+ * `dentsim fit`'s configuration from it). */
+#define DS_SUMMARY_MAX_BYTES (16ull << 20)
 #define DS_RECORDING_MAX_SAMPLES ((size_t)1 << 25) /* 33.5 M: 11.6 min at 48 kHz */
 #define DS_RECORDING_MAX_RATE 1e12 /* Hz: a CSV time column's step is >= 1 ps */
 

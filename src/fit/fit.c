@@ -210,22 +210,10 @@ static double resample_spread(const double *A, const double *a, size_t m)
     return den > 0.0 ? num / den : 0.0;
 }
 
-/* The misfit of the trial at D (the fit's D is one), else the least. */
-static double misfit_at(const trials *t, double D)
-{
-    double best = 2.0;
-    for (int i = 0; i < t->n; i++) {
-        if (t->D[i] == D)
-            return t->S[i];
-        best = fmin(best, t->S[i]);
-    }
-    return best;
-}
-
 /* The bootstrap interval over passages (dentsim/fit.h) around D. */
 static int bootstrap(const trials *t, const fit_passages *fp, const ds_fit_options *opt,
-                     double r_fs, const double band[2], double D, double step, double out[2],
-                     ds_error *err)
+                     double r_fs, const double band[2], double D, double S_D, double step,
+                     double out[2], ds_error *err)
 {
     int B = opt->bootstrap > 0 ? opt->bootstrap : 200;
     size_t m = fp->m, np = fp->n_pass;
@@ -262,7 +250,7 @@ static int bootstrap(const trials *t, const fit_passages *fp, const ds_fit_optio
         double lo = Db[(size_t)floor(0.025 * (B - 1))], hi = Db[(size_t)ceil(0.975 * (B - 1))];
         /* the residual beyond what the passages' noise explains: the
          * percentiles' spread in ln D scaled by sqrt(S(D) / noise) */
-        double s = sqrt(fmax(1.0, misfit_at(t, D) / fmax(noise, 1e-300)));
+        double s = sqrt(fmax(1.0, S_D / fmax(noise, 1e-300)));
         lo = fmax(D * pow(lo / D, s), t->D[idx[0]]);
         hi = fmin(D * pow(hi / D, s), t->D[idx[t->n - 1]]);
         /* the timing resolution: half a sample of travel */
@@ -377,18 +365,21 @@ static int model_stage(ds_fit_result *r, const fit_passages *fp, fit_model *fm,
     if (!st && t->n < 3)
         st = ds_error_set(err, DS_ERR_INPUT, "fit: the model admits no diameter in %g..%g m",
                           lo, dmax);
-    if (!st)
-        st = bootstrap(t, fp, opt, r->fs, r->band_hz, r->diameter, r->surface_speed / r->fs,
-                       r->diameter_interval, err);
+    if (!st) {
+        r->misfit = trial_misfit(t, r->diameter); /* a trial's: fit_diameter returns one */
+        st = bootstrap(t, fp, opt, r->fs, r->band_hz, r->diameter, r->misfit,
+                       r->surface_speed / r->fs, r->diameter_interval, err);
+    }
     if (!st) {
         r->model = malloc(r->m * sizeof *r->model);
         if (!r->model)
             st = ds_error_set(err, DS_ERR_NOMEM, "fit: out of memory");
         else
             fitted_curve(t, r->diameter, r->model);
-        r->misfit = trial_misfit(t, r->diameter);
     }
     r->simulations = fm->runs - runs;
+    fm->kernel = NULL; /* borrowed from fp, which the caller frees */
+    fm->kw = 0;
     for (int i = 0; i < t->n; i++)
         free(t->B[i]);
     free(t);

@@ -134,6 +134,7 @@ static double lag_scores(lag_em *e, const fit_passages *fp, const double *env, s
     for (size_t j = 0; j < m; j++)
         if (e->mean[j] > e->mean[jp])
             jp = j;
+    size_t j0 = jp > m / 4 ? jp - m / 4 : 0, j1 = jp + m / 4 < m ? jp + m / 4 : m - 1;
     double resid = 0.0;
     size_t count = 0;
     for (size_t k = 0; k < e->np; k++) {
@@ -148,9 +149,8 @@ static double lag_scores(lag_em *e, const fit_passages *fp, const double *env, s
             }
             const double *x = env + s;
             double xm = 0.0, xx = 0.0, xt = 0.0;
-            for (size_t j = 0; j < m; j++)
-                if (in_focus(j, jp, m))
-                    xm += x[j], xx += x[j] * x[j], xt += x[j] * e->t[j];
+            for (size_t j = j0; j <= j1; j++) /* R, in_focus's range */
+                xm += x[j], xx += x[j] * x[j], xt += x[j] * e->t[j];
             xx -= xm * xm / (double)nr;
             *L = xt > 0.0 && tt > 0.0 ? xt * xt / tt : 0.0;
             if (*L > best)

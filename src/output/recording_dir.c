@@ -4,8 +4,6 @@
 #include "dentsim/alloc.h"
 #include "dentsim/recording.h"
 
-#include <errno.h>
-#include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,38 +11,6 @@
 #include <unistd.h>
 
 #include <cjson/cJSON.h>
-
-#define SUMMARY_MAX_BYTES (16ull << 20)
-
-/* Whole regular file of at most SUMMARY_MAX_BYTES as a NUL-terminated
- * string (caller frees); NULL with the status in *st and the reason in err
- * on failure. */
-static char *slurp(const char *path, int *st, ds_error *err)
-{
-    int fd;
-    uint64_t size;
-    char *buf = NULL;
-    *st = ds_input_open(path, path, "a summary", SUMMARY_MAX_BYTES, &fd, &size, err);
-    if (*st)
-        return NULL;
-    if (!(buf = ds_malloc((size_t)size + 1)))
-        *st = ds_error_set(err, DS_ERR_NOMEM, "%s: out of memory", path);
-    else {
-        size_t got = 0;
-        ssize_t r = 1;
-        while (got < (size_t)size &&
-               ((r = read(fd, buf + got, (size_t)size - got)) > 0 || (r < 0 && errno == EINTR)))
-            got += r > 0 ? (size_t)r : 0;
-        if (r < 0) {
-            *st = ds_error_set(err, DS_ERR_IO, "cannot read %s: %s", path, strerror(errno));
-            free(buf);
-            buf = NULL;
-        } else
-            buf[got] = '\0';
-    }
-    close(fd);
-    return buf;
-}
 
 static double number_at(const cJSON *o, const char *a, const char *b)
 {
@@ -60,7 +26,7 @@ static int read_summary(ds_recording *rec, const char *path, char *channel, size
                         double *fs, double *samples, ds_error *err)
 {
     int st = DS_OK;
-    char *text = slurp(path, &st, err);
+    char *text = ds_input_read_text(path, "a summary", DS_SUMMARY_MAX_BYTES, &st, err);
     if (!text)
         return st;
     cJSON *j = cJSON_Parse(text);

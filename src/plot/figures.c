@@ -11,6 +11,7 @@
 #include <stdlib.h>
 
 #include "dentsim/outfile.h"
+#include "plot_decimate.h"
 
 /* dir/stem into buf, creating dir. */
 static int stem_path(const char *dir, const char *stem, char *buf, size_t n, ds_error *err)
@@ -45,18 +46,8 @@ static double *scaled(const double *v, size_t n, double k)
 static double *scaled_window(const double *t, size_t n, double k, double x0, double x1,
                              size_t *off, size_t *m)
 {
-    double last = -INFINITY;
-    int sorted = 1;
-    for (size_t i = 0; i < n && sorted; i++)
-        if (!isnan(t[i])) {
-            sorted = !(t[i] < last);
-            last = t[i];
-        }
-    size_t i0 = 0, i1 = n;
-    if (sorted) {
-        while (i0 < n && !(t[i0] * k >= x0)) i0++;
-        while (i1 > i0 && !(t[i1 - 1] * k <= x1)) i1--;
-    }
+    size_t i0, i1;
+    (void)ds_plot_window(t, n, k, x0, x1, &i0, &i1);
     size_t a = i0 > 0 ? i0 - 1 : 0, b = i1 < n ? i1 + 1 : n;
     *off = a;
     *m = b - a;

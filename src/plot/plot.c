@@ -205,19 +205,6 @@ static int resolve_limits(prep_panel *pp, size_t k, ds_error *err)
 
 /* ---- step 2: drawable points */
 
-static int non_decreasing(const double *x, size_t n)
-{
-    double last = -INFINITY;
-    for (size_t i = 0; i < n; i++) {
-        if (isnan(x[i]))
-            continue;
-        if (x[i] < last)
-            return 0;
-        last = x[i];
-    }
-    return 1;
-}
-
 static void push(prep_series *o, double x, double y, int log_y, double ylog_floor)
 {
     if (!isfinite(x) || !isfinite(y))
@@ -302,12 +289,8 @@ static int prepare_series(const ds_plot_series *s, const prep_panel *pp, size_t 
                           prep_series *o, ds_error *err)
 {
     int log_y = pp->p->log_y;
-    size_t i0 = 0, i1 = s->n;
-    int sorted = non_decreasing(s->x, s->n);
-    if (sorted) { /* the window's points and one neighbour each side */
-        while (i0 < s->n && !(s->x[i0] >= pp->x0)) i0++;
-        while (i1 > i0 && !(s->x[i1 - 1] <= pp->x1)) i1--;
-    }
+    size_t i0, i1; /* the window's points, when the series is sorted */
+    int sorted = ds_plot_window(s->x, s->n, 1.0, pp->x0, pp->x1, &i0, &i1);
     int dec = sorted && i1 - i0 > 4 * ncols;
     size_t cap = (dec ? 4 * ncols : i1 - i0) + 2;
     o->x = ds_malloc(cap * sizeof *o->x);

@@ -26,3 +26,23 @@ void ds_plot_columns(const double *x, const double *y, size_t n, double x0, doub
         k->count++;
     }
 }
+
+int ds_plot_window(const double *t, size_t n, double k, double x0, double x1, size_t *i0,
+                   size_t *i1)
+{
+    double last = -INFINITY;
+    int sorted = 1;
+    for (size_t i = 0; i < n && sorted; i++)
+        if (!isnan(t[i])) {
+            sorted = !(t[i] < last);
+            last = t[i];
+        }
+    *i0 = 0, *i1 = n;
+    if (sorted) {
+        while (*i0 < n && !(t[*i0] * k >= x0))
+            ++*i0;
+        while (*i1 > *i0 && !(t[*i1 - 1] * k <= x1))
+            --*i1;
+    }
+    return sorted;
+}

@@ -24,4 +24,12 @@ typedef struct ds_plot_column {
 void ds_plot_columns(const double *x, const double *y, size_t n, double x0, double x1,
                      size_t ncols, ds_plot_column *col);
 
+/* The points of a series inside the window [x0, x1] of x = k t (k > 0):
+ * [*i0, *i1), those with x_i0 >= x0 up to the last with x <= x1, when t is
+ * non-decreasing where it is not NaN; else [0, n).  Returns whether t is
+ * sorted.  One rule for the figure that draws the series and for a caller
+ * that copies only its window (the same comparisons on the same values). */
+int ds_plot_window(const double *t, size_t n, double k, double x0, double x1, size_t *i0,
+                   size_t *i1);
+
 #endif

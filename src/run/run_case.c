@@ -405,8 +405,7 @@ int ds_run_case(const ds_config *cfg, const ds_run_options *o, ds_run_result *re
         st = ds_run_products_analyse(&sink, cfg, res, err);
     }
     /* Order: the streamed files, then the products, then summary.json last,
-     * so that its presence marks a complete run and its wall_seconds covers
-     * every other output. */
+     * so that its presence marks a complete run. */
     if (st == DS_OK)
         st = run_commit(&sink, err);
     if (st == DS_OK && o->outdir)
