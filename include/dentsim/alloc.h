@@ -40,7 +40,7 @@ void ds_free(void *p); /* free(p); NULL is a no-op */
  * 2 MiB page (the upper figure for pages fresh from the host;
  * bench/README.md, "Page faults": runs of 1 s, whose buffers are 0.4 to
  * 1.5 MB, took 6 % less CPU with them).  From 256 KiB on the mapping holds
- * at most 8 times the buffer's bytes, at most 2 MiB + 4 KiB more.  Where
+ * at most 2 MiB + 4 KiB more than the buffer's bytes.  Where
  * the kernel grants no huge pages the mapping faults 4 KiB pages as they
  * are touched, as malloc's would. */
 #define DS_LARGE_HUGE_BYTES ((size_t)256 << 10)

@@ -156,9 +156,11 @@ static void band_bins(size_t nb, size_t n, int bands, int i, size_t *a, size_t *
         *b = nb;
 }
 
+static size_t piece_length(size_t n) { return n < DS_KURTOGRAM_PIECE ? n : DS_KURTOGRAM_PIECE; }
+
 size_t ds_kurtogram_work_length(size_t n)
 {
-    size_t Lp = n < DS_KURTOGRAM_PIECE ? n : DS_KURTOGRAM_PIECE;
+    size_t Lp = piece_length(n);
     size_t need = band_length(Lp / 2, Lp); /* row 0: a piece's half spectrum from bin 1 */
     return need > Lp ? need : Lp;
 }
@@ -217,7 +219,6 @@ static double sk_of_sums(double e2, double e4, size_t pieces)
 /* The pieces of a record of n samples (see the file comment): P pieces of
  * Lp = min(n, DS_KURTOGRAM_PIECE) samples, piece p from sample
  * floor(p (n - Lp) / (P - 1)). */
-static size_t piece_length(size_t n) { return n < DS_KURTOGRAM_PIECE ? n : DS_KURTOGRAM_PIECE; }
 static size_t piece_count(size_t n)
 {
     return n <= DS_KURTOGRAM_PIECE ? 1 : (n + DS_KURTOGRAM_PIECE - 1) / DS_KURTOGRAM_PIECE;
@@ -241,8 +242,7 @@ static int for_each_piece(ds_fft_work *w, const double *x, const fftw_complex *X
                           piece_fn fn, void *ctx, ds_error *err)
 {
     size_t Lp = piece_length(n), pieces = piece_count(n);
-    size_t need = band_length(Lp / 2, Lp);
-    int st = ds_fft_work_reserve(w, need > Lp ? need : Lp, err);
+    int st = ds_fft_work_reserve(w, ds_kurtogram_work_length(n), err);
     if (st)
         return st;
     band_buffer bb;
