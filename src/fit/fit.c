@@ -492,16 +492,15 @@ static int depth_model(ds_fit_result *r, const fit_passages *fp, fit_model *fm,
 }
 
 /* The whole fit in one band (r->band_hz), with the period P (samples) and
- * the common fields of r set: passages, average, both stages. */
-static int fit_in_band(ds_fit_result *r, const double *x, size_t n, double P, fit_model *fm,
-                       const ds_config *cfg, const ds_fit_options *opt, fit_draws *dr,
-                       ds_error *err)
+ * the common fields of r set: passages (into fp, owned by the caller
+ * after success or failure), average, both stages. */
+static int fit_in_band(ds_fit_result *r, fit_passages *fp, const double *x, size_t n, double P,
+                       fit_model *fm, const ds_config *cfg, const ds_fit_options *opt,
+                       fit_draws *dr, ds_error *err)
 {
-    fit_passages fp;
-    int st = band_passages(r, &fp, x, n, P, err);
+    int st = band_passages(r, fp, x, n, P, err);
     if (!st)
-        st = depth_model(r, &fp, fm, cfg, opt, dr, err);
-    ds_fit_passages_free(&fp);
+        st = depth_model(r, fp, fm, cfg, opt, dr, err);
     return st;
 }
 
@@ -522,6 +521,18 @@ typedef struct depth_fits {
     ds_fit_result c[FIT_DEPTHS + 2];    /* owned */
     fit_draws d[FIT_DEPTHS + 2];        /* owned */
 } depth_fits;
+
+/* Put the fit c at depth h, with its draws d, into df (kept in increasing
+ * depth); df takes c's arrays and d. */
+static void depth_insert(depth_fits *df, double h, ds_fit_result c, fit_draws d)
+{
+    int k = df->n++;
+    while (k > 0 && df->H[k - 1] > h) {
+        df->H[k] = df->H[k - 1], df->c[k] = df->c[k - 1], df->d[k] = df->d[k - 1];
+        k--;
+    }
+    df->H[k] = h, df->c[k] = c, df->d[k] = d;
+}
 
 /* Stage (b) at depth h on the passages fp of base (the band's averaged
  * passage and stage (a)), into df (kept in increasing depth).  A depth
@@ -544,12 +555,7 @@ static int depth_fit(depth_fits *df, double h, const ds_fit_result *base,
         draws_free(&d);
         return st == DS_ERR_NOMEM ? st : DS_OK;
     }
-    int k = df->n++;
-    while (k > 0 && df->H[k - 1] > h) {
-        df->H[k] = df->H[k - 1], df->c[k] = df->c[k - 1], df->d[k] = df->d[k - 1];
-        k--;
-    }
-    df->H[k] = h, df->c[k] = c, df->d[k] = d;
+    depth_insert(df, h, c, d);
     return DS_OK;
 }
 
@@ -631,23 +637,37 @@ static void depth_bounds(const depth_fits *df, int kb, ds_fit_result *r)
         r->depth_interval[1] = fmax(r->depth_interval[1], DS_FIT_DEPTH_MAX);
 }
 
-static int depth_stage(ds_fit_result *r, const double *x, size_t n, double P, fit_model *fm,
+/* r is the band loop's fit at the assumed depth H0 = r->depth, on the
+ * passages fp with the draws dr: it is H0's entry (taken, not refitted:
+ * the same passages, model runs and resamples would give it again), fp
+ * serves every other depth, and dr is taken (emptied). */
+static int depth_stage(ds_fit_result *r, const fit_passages *fp, fit_draws *dr, fit_model *fm,
                        const ds_config *cfg, const ds_fit_options *opt, ds_error *err)
 {
     depth_fits *df = calloc(1, sizeof *df);
     if (!df)
         return ds_error_set(err, DS_ERR_NOMEM, "fit: out of memory");
-    /* the band's passages, once for every depth */
-    ds_fit_result base = *r;
-    base.averaged = base.model = NULL;
-    fit_passages fp;
-    int st = band_passages(&base, &fp, x, n, P, err);
+    double H0 = r->depth; /* the assumed depth: the configuration's */
+    /* H0's fit, inserted where the grid reaches it (or, off the grid,
+     * after the vertex: the vertex is the grid's) */
+    ds_fit_result prior = *r;
+    fit_draws prior_d = *dr;
+    bool placed = false;
+    *dr = (fit_draws){0};
+    r->averaged = r->model = NULL; /* prior owns them; r keeps its scalars */
+    const ds_fit_result *base = &prior; /* the band's averaged passage and stage (a) */
+    int st = DS_OK;
     for (int k = 0; k < FIT_DEPTHS && !st; k++) {
         double h = k == FIT_DEPTHS - 1
                        ? DS_FIT_DEPTH_MAX
                        : DS_FIT_DEPTH_MIN *
                              pow(DS_FIT_DEPTH_MAX / DS_FIT_DEPTH_MIN, (double)k / (FIT_DEPTHS - 1));
-        st = depth_fit(df, h, &base, &fp, fm, cfg, opt, err);
+        if (!placed && fabs(h / H0 - 1.0) < FIT_DEPTH_SAME) {
+            depth_insert(df, H0, prior, prior_d);
+            placed = true;
+        } else {
+            st = depth_fit(df, h, base, fp, fm, cfg, opt, err);
+        }
     }
     if (!st) {
         double y[FIT_DEPTHS + 2] = {0};
@@ -655,18 +675,20 @@ static int depth_stage(ds_fit_result *r, const double *x, size_t n, double P, fi
             y[k] = df->c[k].misfit;
         double h = log_vertex(df->H, y, df->n);
         if (df->n && depth_index(df, h) < 0)
-            st = depth_fit(df, h, &base, &fp, fm, cfg, opt, err);
+            st = depth_fit(df, h, base, fp, fm, cfg, opt, err);
     }
-    double H0 = r->depth; /* the assumed depth: the configuration's */
-    if (!st && depth_index(df, H0) < 0)
-        st = depth_fit(df, H0, &base, &fp, fm, cfg, opt, err);
-    ds_fit_passages_free(&fp);
-    ds_fit_result_free(&base);
+    if (!placed && st) {
+        ds_fit_result_free(&prior);
+        draws_free(&prior_d);
+    } else if (!placed && depth_index(df, H0) < 0) {
+        depth_insert(df, H0, prior, prior_d);
+    } else if (!placed) { /* the vertex fell on H0: prior's fit replaces its own */
+        int k = depth_index(df, H0);
+        ds_fit_result_free(&df->c[k]);
+        draws_free(&df->d[k]);
+        df->H[k] = H0, df->c[k] = prior, df->d[k] = prior_d;
+    }
     int k0 = depth_index(df, H0);
-    if (!st && k0 < 0) { /* the model cannot run at the assumed depth: keep r */
-        depth_fits_free(df);
-        return DS_OK;
-    }
     int kb = least_misfit(df);
     int B = df->n ? df->d[0].B : 0;
     double *Hb = st ? NULL : malloc(2 * (size_t)B * sizeof *Hb), *Db = Hb ? Hb + B : NULL;
@@ -767,18 +789,24 @@ int ds_fit_run(ds_fit_result *r, const double *x, size_t n, double fs, const ds_
      * narrowest relative interval is kept */
     size_t nb = opt->band_hi_hz > 0.0 ? 1 : sizeof fit_bands / sizeof fit_bands[0];
     ds_fit_result best = {0};
+    fit_passages best_fp = {0}; /* the kept band's passages and draws, for the depth */
+    fit_draws best_dr = {0};
     for (size_t b = 0; !st && b < nb; b++) {
         ds_fit_result c = *r;
         c.band_hz[0] = nb == 1 ? band[0] : fit_bands[b][0] * fs;
         c.band_hz[1] = nb == 1 ? band[1] : fit_bands[b][1] * fs;
         fit_draws dr = {0};
-        st = fit_in_band(&c, x, n, P, &fm, cfg, opt, &dr, err);
-        draws_free(&dr);
+        fit_passages fp = {0};
+        st = fit_in_band(&c, &fp, x, n, P, &fm, cfg, opt, &dr, err);
         if (!st && (!best.averaged || rel_width(&c) < rel_width(&best))) {
             ds_fit_result_free(&best);
-            best = c;
+            ds_fit_passages_free(&best_fp);
+            draws_free(&best_dr);
+            best = c, best_fp = fp, best_dr = dr;
         } else {
             ds_fit_result_free(&c);
+            ds_fit_passages_free(&fp);
+            draws_free(&dr);
         }
     }
     /* the depth only where the passage is resolved: over fewer samples a
@@ -787,8 +815,10 @@ int ds_fit_run(ds_fit_result *r, const double *x, size_t n, double fs, const ds_
         best.depth_samples = best.diameter * fs / best.surface_speed;
         best.depth_source = DS_FIT_DEPTH_FEW_SAMPLES;
         if (best.depth_samples >= FIT_DEPTH_MIN_SAMPLES)
-            st = depth_stage(&best, x, n, P, &fm, cfg, opt, err);
+            st = depth_stage(&best, &best_fp, &best_dr, &fm, cfg, opt, err);
     }
+    ds_fit_passages_free(&best_fp);
+    draws_free(&best_dr);
     int runs = fm.runs;
     ds_fit_model_free(&fm);
     if (st) {
