@@ -32,18 +32,19 @@ static void help(FILE *out)
             "  (b) dentsim's own model of the bearing is simulated for trial diameters\n"
             "      (GSL Brent minimiser seeded by (a)) and fitted to the averaged passage\n"
             "      with a free gain, floor and time shift;\n"
-            "  the fit is repeated over dent depths from 0.5 to 50 um in the band kept\n"
-            "  (where the passage spans 4 samples or more); the depth's interval is\n"
-            "  reported, and the model at the least misfit's depth, or at the assumed\n"
-            "  dent.depth where the data cannot tell it from that;\n"
+            "  the fit is repeated over shoulder heights from 0 to 8 um, then over dent\n"
+            "  depths from 0.5 to 50 um (and the heights again where the depth moved)\n"
+            "  in the band kept (where the passage spans 4 samples or more); their\n"
+            "  intervals are reported, and the model at the least misfit's values, or at\n"
+            "  the assumed dent.depth and dent.shoulder_height where the data cannot\n"
+            "  tell them from those;\n"
             "  the interval is a bootstrap over the passages (2.5 and 97.5 %%), scaled\n"
             "  up where the fit's residual exceeds what the passages' noise explains.\n"
             "The model takes the bearing, model.type, load and output.channel of --set,\n"
             "over those of a run directory's summary.json (default: the 6205, 2-DOF),\n"
-            "and the shoulder of --set's [dent] (dent.shoulder_height; the shoulder\n"
-            "crest kept at dent.shoulder_location - dent.diameter/2 outside the rim),\n"
-            "assumed, not estimated.  --set dent.depth=H fixes the depth at H instead\n"
-            "of estimating it.\n\n"
+            "and the shoulder's crest at --set's dent.shoulder_location - dent.diameter/2\n"
+            "outside the rim.  --set dent.depth=H fixes the depth at H instead of\n"
+            "estimating it, --set dent.shoulder_height=H the shoulder height.\n\n"
             "FILE is read as by dentsim analyze (a run directory, a .mat file with CWRU\n"
             "names recognised, or a CSV file with a header row).\n\n"
             "  --race R       outer or inner (default: the race analyze diagnoses)\n"
@@ -66,6 +67,7 @@ typedef struct fit_args {
     const char *shape;
     double band[2];  /* Hz, 0 0: kurtogram */
     bool depth_given; /* --set gave dent.depth: assumed, not estimated */
+    bool shoulder_given; /* --set gave dent.shoulder_height: likewise */
 } fit_args;
 
 static int usage_error(const char *msg, const char *arg)
@@ -167,9 +169,9 @@ static void print_text(const fit_args *a, const ds_config *cfg, const ds_fit_res
            r->band_hz[0], r->band_hz[1], r->surface_speed);
     printf("  (a) entry to exit %.4f ms -> %.3f mm\n", r->event_separation * 1e3,
            r->signal_diameter * 1e3);
-    printf("  (b) model fit (%s model, shape %s, shoulder %.2f um assumed): %.3f mm, "
-           "misfit %.4f, %d simulations\n", cfg->model.type, a->shape ? a->shape : "dent",
-           r->shoulder_height * 1e6, r->diameter * 1e3, r->misfit, r->simulations);
+    printf("  (b) model fit (%s model, shape %s): %.3f mm, misfit %.4f, %d simulations\n",
+           cfg->model.type, a->shape ? a->shape : "dent", r->diameter * 1e3, r->misfit,
+           r->simulations);
     double lo = r->depth_interval[0] * 1e6, hi = r->depth_interval[1] * 1e6;
     switch (r->depth_source) {
     case DS_FIT_DEPTH_ESTIMATED:
@@ -195,6 +197,36 @@ static void print_text(const fit_args *a, const ds_config *cfg, const ds_fit_res
     default:
         printf("      depth %.2f um, assumed (--set dent.depth)\n", r->depth * 1e6);
     }
+    lo = r->shoulder_interval[0] * 1e6, hi = r->shoulder_interval[1] * 1e6;
+    switch (r->shoulder_source) {
+    case DS_FIT_DEPTH_ESTIMATED:
+    case DS_FIT_DEPTH_PRIOR:
+        if (r->shoulder_lower_bound)
+            printf("      shoulder at least %.2f um high (higher ones look alike)", lo);
+        else
+            printf("      shoulder %.2f-%.2f um high", lo, hi);
+        if (r->shoulder_source == DS_FIT_DEPTH_ESTIMATED)
+            printf(", estimated: the model at %.2f um, the least misfit\n",
+                   r->shoulder_height * 1e6);
+        else
+            printf(": the model at the assumed %.2f um, which the data cannot tell from the "
+                   "least misfit's %.2f um\n", r->shoulder_height * 1e6, r->shoulder_best * 1e6);
+        break;
+    case DS_FIT_DEPTH_FEW_SAMPLES:
+        printf("      shoulder %.2f um high, assumed: the passage spans %.1f samples, too few "
+               "(4 or more)\n", r->shoulder_height * 1e6, r->depth_samples);
+        break;
+    case DS_FIT_DEPTH_UNDETERMINED:
+        printf("      shoulder %.2f um high, assumed: every height from 0 to %.0f um fits "
+               "alike\n", r->shoulder_height * 1e6, DS_FIT_SHOULDER_MAX * 1e6);
+        break;
+    case DS_FIT_SHOULDER_NONE:
+        printf("      no shoulder: the %s shape has none\n", a->shape ? a->shape : "dent");
+        break;
+    default:
+        printf("      shoulder %.2f um high, assumed (--set dent.shoulder_height)\n",
+               r->shoulder_height * 1e6);
+    }
 }
 
 static char *result_json(const fit_args *a, const ds_config *cfg, const ds_fit_result *r)
@@ -210,8 +242,9 @@ static char *result_json(const fit_args *a, const ds_config *cfg, const ds_fit_r
                                                "by the entry-exit separation, the depth given); "
                                                "interval: bootstrap over passages"
                                              : "model fit (GSL Brent over the diameter, seeded "
-                                               "by the entry-exit separation, at each depth of "
-                                               "a grid where the passage resolves it); "
+                                               "by the entry-exit separation, at each shoulder "
+                                               "height and depth of a grid where the passage "
+                                               "resolves them); "
                                                "interval: bootstrap over passages");
     cJSON_AddNumberToObject(j, "diameter_m", r->diameter);
     double iv[2] = {r->diameter_interval[0], r->diameter_interval[1]};
@@ -229,8 +262,8 @@ static char *result_json(const fit_args *a, const ds_config *cfg, const ds_fit_r
     cJSON_AddNumberToObject(j, "simulations", r->simulations);
     cJSON_AddStringToObject(j, "model", cfg->model.type);
     cJSON_AddStringToObject(j, "channel", ds_channel_name((int)cfg->output.channel));
-    static const char *const source[] = {"given", "estimated", "prior kept", "too few samples",
-                                         "not determined"};
+    static const char *const source[] = {"given",          "estimated", "prior kept",
+                                         "too few samples", "not determined", "no shoulder"};
     cJSON_AddNumberToObject(j, "depth_m", r->depth);
     cJSON_AddStringToObject(j, "depth_source", source[r->depth_source]);
     if (r->depth_samples > 0.0)
@@ -243,7 +276,16 @@ static char *result_json(const fit_args *a, const ds_config *cfg, const ds_fit_r
     } else {
         cJSON_AddNumberToObject(j, "assumed_depth_m", r->depth);
     }
-    cJSON_AddNumberToObject(j, "assumed_shoulder_height_m", r->shoulder_height);
+    cJSON_AddNumberToObject(j, "shoulder_height_m", r->shoulder_height);
+    cJSON_AddStringToObject(j, "shoulder_height_source", source[r->shoulder_source]);
+    if (r->shoulder_source == DS_FIT_DEPTH_ESTIMATED || r->shoulder_source == DS_FIT_DEPTH_PRIOR) {
+        double sv[2] = {r->shoulder_interval[0], r->shoulder_interval[1]};
+        cJSON_AddItemToObject(j, "shoulder_height_interval_m", cJSON_CreateDoubleArray(sv, 2));
+        cJSON_AddBoolToObject(j, "shoulder_height_is_lower_bound", r->shoulder_lower_bound);
+        cJSON_AddNumberToObject(j, "shoulder_height_least_misfit_m", r->shoulder_best);
+    } else {
+        cJSON_AddNumberToObject(j, "assumed_shoulder_height_m", r->shoulder_height);
+    }
     cJSON_AddNumberToObject(j, "rpm", ds_rad_s_to_rpm(cfg->operation.speed));
     cJSON_AddItemToObject(j, "averaged_passage", cJSON_CreateDoubleArray(r->averaged, (int)r->m));
     cJSON_AddItemToObject(j, "fitted_passage", cJSON_CreateDoubleArray(r->model, (int)r->m));
@@ -260,6 +302,7 @@ static int fit_record(const fit_args *a, ds_config *cfg, const ds_recording *rec
     if (a->shape)
         fo.shape = a->shape;
     fo.estimate_depth = !a->depth_given;
+    fo.estimate_shoulder = !a->shoulder_given;
     int rc = analyse(&fo, a, rec, cfg);
     if (rc)
         return rc;
@@ -298,7 +341,7 @@ static int run(int argc, char **argv)
     }
     ds_config cfg;
     int rc = cli_fit_config(&cfg, &a.o, a.file, a.rec.var ? a.rec.var : a.rec.channel,
-                            &a.depth_given);
+                            &a.depth_given, &a.shoulder_given);
     if (rc)
         return rc;
     ds_error err;

@@ -3,9 +3,9 @@
  * echoes (the recording's own model.type, geometry and load) and the
  * channel the recording is read from (its output.channel, or the column
  * --channel/--var names), then --set.
- * The dent is not taken from the summary: its size and depth are what is
- * estimated (the depth unless --set gives it), its shoulder stays an
- * assumption (docs/model.md §14). */
+ * The dent is not taken from the summary: its size, depth and shoulder
+ * height are what is estimated (the depth and the shoulder height unless
+ * --set gives them; docs/model.md §14). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -39,7 +39,7 @@ static int set_channel(ds_config *cfg, const char *text, const char *column, ds_
 }
 
 int cli_fit_config(ds_config *cfg, const cli_opts *o, const char *file, const char *column,
-                   bool *depth_given)
+                   bool *depth_given, bool *shoulder_given)
 {
     static const char *const sections[] = {"bearing", "model", "operation"};
     ds_error err;
@@ -56,17 +56,21 @@ int cli_fit_config(ds_config *cfg, const cli_opts *o, const char *file, const ch
             st = set_channel(cfg, text, column, &err);
         free(text);
     }
-    /* whether --set gives the first dent's depth, in any form the
-     * configuration accepts (dent.depth, dent1.depth, spaces): its value
-     * is NaN until a --set writes it */
+    /* whether --set gives the first dent's depth and shoulder height, in
+     * any form the configuration accepts (dent.depth, dent1.depth, spaces):
+     * each is NaN until a --set writes it */
     double depth = st ? 0.0 : cfg->dents[0].depth;
+    double shoulder = st ? 0.0 : cfg->dents[0].shoulder_height;
     if (!st)
-        cfg->dents[0].depth = NAN;
+        cfg->dents[0].depth = cfg->dents[0].shoulder_height = NAN;
     for (int i = 0; !st && i < o->n_sets; i++)
         st = ds_config_set(cfg, o->sets[i], &err);
     *depth_given = !st && !isnan(cfg->dents[0].depth);
+    *shoulder_given = !st && !isnan(cfg->dents[0].shoulder_height);
     if (!st && !*depth_given)
         cfg->dents[0].depth = depth;
+    if (!st && !*shoulder_given)
+        cfg->dents[0].shoulder_height = shoulder;
     if (!st)
         st = ds_config_validate(cfg, &err);
     if (st) {

@@ -15,9 +15,11 @@ Simulated recordings (`dentsim run`, 2 s each, dents with the default
 shoulder: 1 um at 20 um outside the rim) with known diameters across
 0.2-2 mm, on both races, 2-DOF and 5-DOF, at 12 and 48 kHz, without slip or
 noise, with 1 % slip at 20 dB and at 0 dB SNR, are sized by `dentsim fit`
-(the model's model.type given, nothing else: the depth is estimated); then
-dents 2, 10 and 20 um deep, sized with the depth estimated and with it
-assumed at 5 um (`--set dent.depth=5um`); then the CWRU records of the
+(the model's model.type given, nothing else: the depth and the shoulder
+height are estimated); then dents 2, 10 and 20 um deep, sized with the
+depth estimated and with it assumed at 5 um (`--set dent.depth=5um`); then
+1 mm dents with shoulders 0, 2 and 4 um high, sized with the shoulder
+estimated and with it assumed at 1 um; then the CWRU records of the
 repository (tests/data/cwru, 3 s excerpts) and, when present, the full
 records of $DS_CWRU_DIR (default ../shared/data/cwru beside the checkout).
 Between <!-- generated:fit_sizing --> and <!-- end:fit_sizing --> of
@@ -49,13 +51,14 @@ DIAMETERS = [0.2, 0.5, 1.0, 2.0]                       # mm
 CONDITIONS = [("0", "off"), ("0.01", "20dB"), ("0.01", "0dB")]  # slip, noise_snr
 
 
-def simulate(name, diam, race, model, rate, slip, snr, seed=None, depth_um=5):
+def simulate(name, diam, race, model, rate, slip, snr, seed=None, depth_um=5, shoulder_um=1):
     d = os.path.join(WORK, name)
     sets = {"dent.diameter": f"{diam}mm", "dent.race": race, "model.type": model,
             "simulation.sample_rate": f"{rate}kHz", "simulation.slip": slip,
             "simulation.noise_snr": snr, "simulation.duration": "2s",
             "dent.depth": f"{depth_um}um",
-            "dent.shoulder_height": "1um", "dent.shoulder_location": f"{diam / 2 + 0.02:g}mm"}
+            "dent.shoulder_height": f"{shoulder_um}um",
+            "dent.shoulder_location": f"{diam / 2 + 0.02:g}mm"}
     if seed is not None:
         sets["simulation.seed"] = str(seed)
     cmd = [DENTSIM, "run", "--no-plots", "--force", "-o", d]
@@ -203,6 +206,79 @@ def fmt_depth(rows):
     return out
 
 
+SHOULDERS = [0, 2, 4]                                    # um, against the default 1
+SHOULDER_SETUPS = [(r, m, f) for r in ("outer", "inner") for m, f in (("2dof", 48), ("5dof", 12))]
+
+
+def shoulder_rows():
+    """1 mm dents with other shoulders than the default, fitted with the
+    shoulder height estimated and with it assumed at 1 um."""
+    cases = [(h, r, m, f) for h in SHOULDERS for r, m, f in SHOULDER_SETUPS]
+    if QUICK:
+        cases = cases[::5]
+
+    def one(case):
+        h, race, model, rate = case
+        name = f"shoulder{h}_{race}_{model}_{rate}k"
+        d = simulate(name, 1.0, race, model, rate, "0.01", "20dB", shoulder_um=h)
+        base = ["--race", race, "--set", f"model.type={model}"]
+        est = fit(d, base)
+        assumed = fit(d, base + ["--set", "dent.shoulder_height=1um"])
+        print(f"fit_validation: {name} done", file=sys.stderr)
+        return case + (est, assumed)
+
+    with ThreadPoolExecutor(max_workers=JOBS) as pool:
+        return list(pool.map(one, cases))
+
+
+def shoulder_text(j):
+    """The shoulder height's interval (um) and the model's, or why it is assumed."""
+    if "shoulder_height_interval_m" in j:
+        lo, hi = j["shoulder_height_interval_m"]
+        iv = (f"≥ {lo * 1e6:.2f}" if j.get("shoulder_height_is_lower_bound")
+              else f"{lo * 1e6:.2f}–{hi * 1e6:.2f}")
+        kept = ", prior kept" if j["shoulder_height_source"] == "prior kept" else ""
+        return f"{iv} (model {j['shoulder_height_m'] * 1e6:.2f}{kept})"
+    return f"{j['shoulder_height_m'] * 1e6:g} assumed ({j['shoulder_height_source']})"
+
+
+def fmt_shoulder(rows):
+    out = ["| H_s (µm) | race | model | kHz | fit mm, H_s assumed 1 µm | error | fit mm, H_s estimated | interval mm | error | truth inside? | H_s µm (interval) | H_s inside? | depth µm |",
+           "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    n = within = inside_d = inside_h = within_assumed = estimated = 0
+    for h, race, model, rate, est, assumed in rows:
+        t = 1e-3
+        if "error" in est or "error" in assumed:
+            out.append(f"| {h} | {race} | {model} | {rate} | failed: {est.get('error') or assumed.get('error')} | | | | | | | | |")
+            continue
+        ea = assumed["diameter_m"] / t - 1
+        e = est["diameter_m"] / t - 1
+        lo, hi = est["diameter_interval_m"]
+        ins = lo <= t <= hi
+        if "shoulder_height_interval_m" in est:
+            hlo, hhi = est["shoulder_height_interval_m"]
+            hin = hlo <= h * 1e-6 <= hhi
+            estimated += 1
+            inside_h += hin
+            hcell = "yes" if hin else "**no**"
+        else:
+            hcell = "n/a"
+        n += 1
+        within += abs(e) <= 0.10
+        within_assumed += abs(ea) <= 0.10
+        inside_d += ins and abs(e) <= 0.10
+        out.append(f"| {h} | {race} | {model} | {rate} | {assumed['diameter_m'] * 1e3:.3f} | "
+                   f"{100 * ea:+.1f} % | {est['diameter_m'] * 1e3:.3f} | {lo * 1e3:.3f}–{hi * 1e3:.3f} | "
+                   f"{100 * e:+.1f} % | {'yes' if ins else '**no**'} | {shoulder_text(est)} | {hcell} | "
+                   f"{depth_text(est)} |")
+    out.append("")
+    out.append(f"Cases: {n}. Diameter within 10 % with the shoulder assumed at 1 µm: {within_assumed}; "
+               f"with it estimated: {within} ({inside_d} with the truth inside the interval); "
+               f"the shoulder height inside its interval: {inside_h} of the {estimated} where it "
+               f"was estimated (the others: not determined, or too few samples).")
+    return out
+
+
 def smallest_resolvable(rows):
     out = []
     for rate in (12, 48):
@@ -290,6 +366,13 @@ def main():
                  "and 20 µm deep (shoulder as above; 1 % slip, 20 dB, 2 s), fitted as above "
                  "(the depth estimated, docs/model.md §14.5) and with `--set dent.depth=5um` "
                  "(the depth assumed, as before the depth was estimated).", ""] + fmt_depth(depth_rows())
+        body += ["", "### Shoulders", "",
+                 "The grids above have the default shoulder, 1 µm high. Here the recordings' 1 mm "
+                 "dents have shoulders 0 (none), 2 and 4 µm high (crest 20 µm outside the rim, "
+                 "depth 5 µm; 1 % slip, 20 dB, 2 s), fitted as above (the depth, then the "
+                 "shoulder height estimated, docs/model.md §14.6) and with "
+                 "`--set dent.shoulder_height=1um` (the shoulder assumed, as before it was "
+                 "estimated).", ""] + fmt_shoulder(shoulder_rows())
     if QUICK or HELD_OUT:
         print("\n".join(body))
         return

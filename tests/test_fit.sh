@@ -32,6 +32,12 @@ sized() {
   "$PYTHON" -c "import sys; lo,hi,t=map(float,sys.argv[1:]); sys.exit(0 if lo<=t<=hi else 1)" \
     "$lo" "$hi" "${d}e-3" && ok "$name: interval [$lo, $hi] m holds ${d} mm" \
     || fail "$name: interval [$lo, $hi] m misses ${d} mm"
+  if [ -n "$SHOULDER_UM" ]; then
+    # the shoulder height estimated (the oracle: the dent.shoulder_height simulated)
+    json_get "$W/$name.json" "1 if j['shoulder_height_source'] in ('estimated', 'prior kept') and j['shoulder_height_interval_m'][0] <= $SHOULDER_UM * 1e-6 <= j['shoulder_height_interval_m'][1] else 0" \
+      | grep -qx 1 && ok "$name: shoulder interval $(json_get "$W/$name.json" "j['shoulder_height_interval_m']") m holds $SHOULDER_UM um" \
+      || fail "$name: shoulder $(json_get "$W/$name.json" "(j.get('shoulder_height_m'), j.get('shoulder_height_source'), j.get('shoulder_height_interval_m'))") misses $SHOULDER_UM um"
+  fi
   [ -z "$DEPTH_UM" ] && return
   # the depth estimated (the oracle: the dent.depth simulated), its interval holding it
   json_get "$W/$name.json" "1 if j['depth_interval_m'][0] <= $DEPTH_UM * 1e-6 <= j['depth_interval_m'][1] and (j['depth_is_lower_bound'] or j['depth_interval_m'][1] < 5 * j['depth_interval_m'][0]) else 0" \
@@ -69,14 +75,27 @@ sized outer_5dof_12k_1mm_slip_0dB 1 outer 5dof 12 0.01 0dB
 # 31 um for a flat bottom, less for the sine), so deeper looks alike
 DEPTH_UM=20 sized outer_2dof_48k_1mm_depth20_20dB 1 outer 2dof 48 0 20dB --set dent.depth=20um
 DEPTH_UM=2 sized outer_2dof_48k_1mm_depth2 1 outer 2dof 48 0 off --set dent.depth=2um
+# shoulders other than the default 1 um, the height left to the fit
+# (docs/model.md §14.6): none, and 3 um, which with the shoulder assumed
+# at 1 um the depth stage took for a 10.8 um depth (a 4 um shoulder at
+# 12 kHz: 1.164 mm, 1.089-1.237, the truth outside)
+SHOULDER_UM=0 sized outer_2dof_12k_1mm_shoulder0 1 outer 2dof 12 0 off --set dent.shoulder_height=0um
+SHOULDER_UM=3 sized outer_2dof_12k_1mm_shoulder3 1 outer 2dof 12 0 off --set dent.shoulder_height=3um
+# --set dent.shoulder_height fixes it: assumed, not estimated (any form)
+for set in "dent.shoulder_height=1um" " dent1 . shoulder_height = 1 um"; do
+  "$DENTSIM" fit "$W/outer_2dof_12k_1mm_shoulder3" --race outer --set "$set" --json > "$W/sh_given.json" 2>"$W/err" \
+    && [ "$(json_get "$W/sh_given.json" "(j.get('assumed_shoulder_height_m'), j.get('shoulder_height_source'), 'shoulder_height_interval_m' in j)")" = "(1e-06, 'given', False)" ] \
+    && ok "--set '$set': the shoulder assumed (assumed_shoulder_height_m 1e-06, source given)" \
+    || fail "--set '$set': $(cat "$W/err") $(json_get "$W/sh_given.json" "(j.get('assumed_shoulder_height_m'), j.get('shoulder_height_source'))")"
+done
 # a passage of 1.4 samples does not resolve the depth (a wider, shallower
 # dent looks alike: 0.438 mm when it was estimated): assumed, and said so
 "$DENTSIM" run --no-plots -o "$W/small12" --set dent.diameter=0.2mm --set dent.race=inner \
   --set model.type=5dof --set simulation.sample_rate=12kHz --set simulation.duration=1s \
   --set dent.shoulder_location=0.12mm >/dev/null 2>&1
 "$DENTSIM" fit "$W/small12" --race inner --json > "$W/inner_5dof_12k_0.2mm.json" 2>"$W/err"
-json_get "$W/inner_5dof_12k_0.2mm.json" "1 if j['depth_source'] == 'too few samples' and j['passage_samples'] < 4 and 'depth_interval_m' not in j else 0" \
-  | grep -qx 1 && ok "0.2 mm at 12 kHz (1.4 samples): the depth assumed, depth_note says why" \
+json_get "$W/inner_5dof_12k_0.2mm.json" "1 if j['depth_source'] == 'too few samples' and j['shoulder_height_source'] == 'too few samples' and j['passage_samples'] < 4 and 'depth_interval_m' not in j and 'shoulder_height_interval_m' not in j else 0" \
+  | grep -qx 1 && ok "0.2 mm at 12 kHz (1.4 samples): the depth and shoulder assumed, their source says why" \
   || fail "0.2 mm at 12 kHz: $(json_get "$W/inner_5dof_12k_0.2mm.json" "(j.get('depth_source'), j.get('passage_samples'))")"
 # --set dent.depth fixes the depth: assumed, not estimated
 # in any form the configuration takes (dent1 is the first dent; spaces)
@@ -88,6 +107,9 @@ for set in "dent.depth=5um" "dent1.depth=5um" " dent . depth = 5 um"; do
 done
 FITARGS="--shape rectangular" INTERVAL=yes
 sized rectangular_outer_5dof_48k_0.5mm 0.5 outer 5dof 48 0 off --set dent.shape=rectangular
+[ "$(json_get "$W/rectangular_outer_5dof_48k_0.5mm.json" "j.get('shoulder_height_source')")" = "no shoulder" ] \
+  && ok "rectangular: no shoulder estimated (shoulder_height_source 'no shoulder')" \
+  || fail "rectangular: shoulder_height_source $(json_get "$W/rectangular_outer_5dof_48k_0.5mm.json" "j.get('shoulder_height_source')")"
 
 J="$W/outer_2dof_48k_1mm_slip_20dB.json"
 keys=$(json_get "$J" "' '.join(k for k in ('diameter_m','diameter_interval_m','race','method') if k in j)")

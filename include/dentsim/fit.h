@@ -38,8 +38,8 @@
  * the same bearing (cfg: geometry, model, load, channel) at the measured
  * period (the shaft speed scaled by T_0/T), the recording's rate, no slip
  * and no noise, one dent of the chosen shape on the chosen race at the
- * load-zone centre, with a depth H_d (Depth below) and cfg's first dent's
- * shoulder height, the
+ * load-zone centre, with a depth H_d (Depth below) and a shoulder height
+ * H_s (Shoulder below), the
  * shoulder crest at the same distance outside the rim (s_s - a kept), over
  * 2 passages (outer race) or one revolution of the shaft (inner race), and
  * folds it as the recording, its mean waveform smeared (circularly) by the
@@ -105,6 +105,25 @@
  * interval is the whole grid the depth is not determined (cfg's assumed).
  * depth_source says which (ds_fit_depth_source).
  *
+ * Shoulder.  The shoulder height H_s (m; the raised rim z_s = H_s
+ * exp(-||s| - s_s| / l_s), s_s and l_s cfg's, the crest kept s_s - a
+ * outside the rim) is estimated in the same way and on the same passages
+ * and resamples: at cfg's depth, before the depth (which is then fitted at
+ * the height kept), and again at the depth kept where that moved; unless
+ * opt->estimate_shoulder is false (cfg's assumed), the shape is not "dent"
+ * (no shoulder: DS_FIT_SHOULDER_NONE) or the passage spans fewer than 4
+ * samples: the grid is 0 (no shoulder) and DS_FIT_SHOULDER_MIN doubling to
+ * DS_FIT_SHOULDER_MAX (0, 0.25 .. 8 um), the vertex and the grid's
+ * half-step taken in u = asinh(H_s / 0.125 um) (linear through 0,
+ * logarithmic above: ln 2 a step), the draws' percentiles scaled in u as
+ * the depth's in ln H, the indistinct set by the same rule; where that set
+ * reaches 8 um higher shoulders look alike (shoulder_lower_bound), where the
+ * interval is the whole grid the height is not determined (cfg's assumed).
+ * A shoulder adds events at the rim and moves D (a higher shoulder, a
+ * shorter fitted dent): the diameters of the heights not told apart join
+ * D's interval, as the depths' do.  shoulder_source says where the model's
+ * H_s comes from.
+ *
  * Units: SI, lengths in m, times in s, rates in Hz.  Threads: ds_fit_run
  * holds no shared state; calls may run side by side.
  */
@@ -123,14 +142,18 @@ extern "C" {
 
 #define DS_FIT_DEPTH_MIN 0.5e-6 /* the depth grid's ends, m (header, Depth) */
 #define DS_FIT_DEPTH_MAX 50e-6
+#define DS_FIT_SHOULDER_MIN 0.25e-6 /* the shoulder grid: 0, then MIN doubling to MAX, m */
+#define DS_FIT_SHOULDER_MAX 8e-6
 
-/* Where the model's depth comes from (header, Depth). */
+/* Where the model's depth (or shoulder height) comes from (header, Depth,
+ * Shoulder). */
 typedef enum ds_fit_depth_source {
-    DS_FIT_DEPTH_GIVEN,        /* opt->estimate_depth false: cfg's */
+    DS_FIT_DEPTH_GIVEN,        /* opt->estimate_depth (_shoulder) false: cfg's */
     DS_FIT_DEPTH_ESTIMATED,    /* the least misfit's */
     DS_FIT_DEPTH_PRIOR,        /* cfg's, kept: inside the estimated interval */
     DS_FIT_DEPTH_FEW_SAMPLES,  /* cfg's: the passage spans under 4 samples */
-    DS_FIT_DEPTH_UNDETERMINED  /* cfg's: every depth of the grid fits alike */
+    DS_FIT_DEPTH_UNDETERMINED, /* cfg's: every value of the grid fits alike */
+    DS_FIT_SHOULDER_NONE       /* shoulder only: the shape has none (rectangular) */
 } ds_fit_depth_source;
 
 typedef struct ds_fit_options {
@@ -141,6 +164,7 @@ typedef struct ds_fit_options {
     int bootstrap;         /* resamples for the interval (0: 200) */
     unsigned long seed;    /* of the bootstrap's draws */
     bool estimate_depth;   /* fit H_d too (header, Depth); false: cfg's dent depth */
+    bool estimate_shoulder; /* fit H_s too (header, Shoulder); false: cfg's */
 } ds_fit_options;
 
 typedef struct ds_fit_result {
@@ -163,7 +187,12 @@ typedef struct ds_fit_result {
                                     bound, [1] is DS_FIT_DEPTH_MAX */
     double depth_samples;        /* samples the passage spans, D f_s / v_d, when the depth
                                     was to be estimated (under 4: it was not, header) */
-    double shoulder_height;      /* H_s the model assumed, m */
+    double shoulder_height;      /* H_s of the model fitted, m */
+    ds_fit_depth_source shoulder_source;
+    double shoulder_interval[2]; /* m, low, high (ESTIMATED and PRIOR only) */
+    double shoulder_best;        /* H_s of least misfit, m (ESTIMATED and PRIOR only) */
+    bool shoulder_lower_bound;   /* higher shoulders look alike: shoulder_interval[0] is a
+                                    lower bound, [1] is DS_FIT_SHOULDER_MAX */
     int simulations;             /* model runs made */
     double *averaged;            /* A_j, M values (envelope, x's unit); owned */
     double *model;               /* g B(j - tau; D) + c, M values; owned */
@@ -172,7 +201,7 @@ typedef struct ds_fit_result {
 } ds_fit_result;
 
 /* Defaults: outer race, shape dent, kurtogram band, 200 resamples, seed 1,
- * depth estimated. */
+ * depth and shoulder height estimated. */
 void ds_fit_options_default(ds_fit_options *o);
 
 /* Fit the defect size of the recording x[n] at fs Hz from a bearing

@@ -47,6 +47,7 @@ void ds_fit_options_default(ds_fit_options *o)
     o->bootstrap = 200;
     o->seed = 1;
     o->estimate_depth = true;
+    o->estimate_shoulder = true;
 }
 
 void ds_fit_result_free(ds_fit_result *r)
@@ -486,8 +487,9 @@ static int depth_model(ds_fit_result *r, const fit_passages *fp, fit_model *fm,
                        const ds_config *cfg, const ds_fit_options *opt, fit_draws *dr,
                        ds_error *err)
 {
+    (void)cfg;
     r->depth = fm->depth;
-    r->shoulder_height = strcmp(opt->shape, "dent") ? 0.0 : cfg->dents[0].shoulder_height;
+    r->shoulder_height = strcmp(opt->shape, "dent") ? 0.0 : fm->shoulder;
     return model_stage(r, fp, fm, opt, dr, err);
 }
 
@@ -504,27 +506,93 @@ static int fit_in_band(ds_fit_result *r, fit_passages *fp, const double *x, size
     return st;
 }
 
-/* The depth stage (dentsim/fit.h, Depth): the fit of *r's band repeated
- * at each depth of the grid, at the vertex of the misfit's parabola in ln H
- * about the best and at the assumed depth; the intervals are the least
- * misfit's, from the bootstrap draws of all depths (each resample takes
- * the depth where it fits best: the same resamples at every depth); the
- * result is the assumed depth's fit where the interval holds it, else the
- * least misfit's. */
-#define FIT_DEPTHS 7 /* and the vertex, and the assumed depth when off the grid */
-#define FIT_DEPTH_SAME 1e-3 /* depths this close (relative) are one */
+/* The grid stages (dentsim/fit.h, Depth and Shoulder): a parameter of the
+ * model (the shoulder height H_s, the depth H_d, H_s again where H_d moved)
+ * fitted over a grid in the band kept, one code for both.  The fit of *r's
+ * band is repeated at each value of the grid, at the vertex of the
+ * misfit's parabola (in the grid's coordinate u) about the best and at
+ * cfg's value when off the grid; the entry's value v_0 takes the fit given
+ * on entry (not refitted); the intervals are the least misfit's, from the
+ * bootstrap draws of all values (each resample takes the value where it
+ * fits best: the same resamples at every value); the result is cfg's
+ * value's fit where the interval holds it, else the least misfit's. */
+#define FIT_GRID_MAX 8 /* grid values; and the vertex, v_0 and cfg's when off the grid */
+#define FIT_DEPTHS 7
+#define FIT_DEPTH_SAME 1e-3 /* values this close (relative) are one */
 #define FIT_DEPTH_MIN_SAMPLES 4.0 /* samples the passage spans, at least */
+#define FIT_SHOULDER_U0 0.125e-6 /* m: the shoulder's u = asinh(H / U0) */
 
-typedef struct depth_fits {
+/* A grid: its values and the coordinate u in which its vertex is taken and
+ * its draws scaled: ln v (the depth's, v > 0), or asinh(v / u0) (the
+ * shoulder's: linear through 0, logarithmic above u0). */
+typedef struct fit_grid {
     int n;
-    double H[FIT_DEPTHS + 2];           /* m, increasing */
-    ds_fit_result c[FIT_DEPTHS + 2];    /* owned */
-    fit_draws d[FIT_DEPTHS + 2];        /* owned */
-} depth_fits;
+    double v[FIT_GRID_MAX]; /* m, increasing */
+    bool log;               /* u = ln v, else asinh(v / u0) */
+    double u0;              /* m */
+    double half;            /* half a grid step: a factor (log), else in u */
+    double *slot;           /* fm's field the grid varies (fm->depth, fm->shoulder) */
+    double prefer;          /* the value kept where the interval holds it: cfg's */
+} fit_grid;
 
-/* Put the fit c at depth h, with its draws d, into df (kept in increasing
- * depth); df takes c's arrays and d. */
-static void depth_insert(depth_fits *df, double h, ds_fit_result c, fit_draws d)
+/* What a grid stage gives (ds_fit_result's depth_* or shoulder_*). */
+typedef struct grid_estimate {
+    ds_fit_depth_source source;
+    double interval[2]; /* m */
+    double best;        /* least misfit's value, m */
+    bool lower_bound;
+} grid_estimate;
+
+static double grid_u(const fit_grid *g, double v) { return g->log ? log(v) : asinh(v / g->u0); }
+static double grid_v(const fit_grid *g, double u) { return g->log ? exp(u) : g->u0 * sinh(u); }
+
+/* Whether a and b are one value of the grid (relative FIT_DEPTH_SAME;
+ * 0 only itself). */
+static bool grid_same(double a, double b)
+{
+    return b == 0.0 ? a == 0.0 : fabs(a / b - 1.0) < FIT_DEPTH_SAME;
+}
+
+/* The vertex in u of the parabola through the least of y[] and its
+ * neighbours, v[] increasing (n >= 1), or the end point. */
+static double grid_vertex(const fit_grid *g, const double *v, const double *y, int n)
+{
+    int k = 0;
+    for (int i = 1; i < n; i++)
+        if (y[i] < y[k])
+            k = i;
+    if (k == 0 || k == n - 1)
+        return v[k];
+    return grid_v(g, parabola_vertex(grid_u(g, v[k - 1]), grid_u(g, v[k]), grid_u(g, v[k + 1]),
+                                     y[k - 1], y[k], y[k + 1]));
+}
+
+/* x moved half a grid step down (dir -1) or up (+1). */
+static double grid_widen(const fit_grid *g, double x, int dir)
+{
+    if (g->log)
+        return dir < 0 ? x / g->half : x * g->half;
+    return grid_v(g, grid_u(g, x) + dir * g->half);
+}
+
+/* c's distance from x in u scaled by s. */
+static double grid_scale(const fit_grid *g, double x, double c, double s)
+{
+    if (g->log)
+        return x * pow(c / x, s);
+    return grid_v(g, grid_u(g, x) + s * (grid_u(g, c) - grid_u(g, x)));
+}
+
+typedef struct grid_fits {
+    int n;
+    double H[FIT_GRID_MAX + 2];        /* m, increasing */
+    ds_fit_result c[FIT_GRID_MAX + 2]; /* owned */
+    fit_draws d[FIT_GRID_MAX + 2];     /* owned */
+} grid_fits;
+
+/* Put the fit c at value h, with its draws d, into df (kept in increasing
+ * order); df takes c's arrays and d. */
+static void grid_insert(grid_fits *df, double h, ds_fit_result c, fit_draws d)
 {
     int k = df->n++;
     while (k > 0 && df->H[k - 1] > h) {
@@ -534,12 +602,12 @@ static void depth_insert(depth_fits *df, double h, ds_fit_result c, fit_draws d)
     df->H[k] = h, df->c[k] = c, df->d[k] = d;
 }
 
-/* Stage (b) at depth h on the passages fp of base (the band's averaged
- * passage and stage (a)), into df (kept in increasing depth).  A depth
- * the model cannot run is left out; only running out of memory fails. */
-static int depth_fit(depth_fits *df, double h, const ds_fit_result *base,
-                     const fit_passages *fp, fit_model *fm, const ds_config *cfg,
-                     const ds_fit_options *opt, ds_error *err)
+/* Stage (b) at value h of g on the passages fp of base (the band's
+ * averaged passage and stage (a)), into df.  A value the model cannot run
+ * is left out; only running out of memory fails. */
+static int grid_fit(grid_fits *df, const fit_grid *g, double h, const ds_fit_result *base,
+                    const fit_passages *fp, fit_model *fm, const ds_config *cfg,
+                    const ds_fit_options *opt, ds_error *err)
 {
     ds_fit_result c = *base;
     c.model = NULL;
@@ -547,7 +615,7 @@ static int depth_fit(depth_fits *df, double h, const ds_fit_result *base,
     if (!c.averaged)
         return ds_error_set(err, DS_ERR_NOMEM, "fit: out of memory");
     memcpy(c.averaged, base->averaged, 2 * base->m * sizeof *c.averaged);
-    fm->depth = h;
+    *g->slot = h;
     fit_draws d = {0};
     int st = depth_model(&c, fp, fm, cfg, opt, &d, err);
     if (st) {
@@ -555,20 +623,20 @@ static int depth_fit(depth_fits *df, double h, const ds_fit_result *base,
         draws_free(&d);
         return st == DS_ERR_NOMEM ? st : DS_OK;
     }
-    depth_insert(df, h, c, d);
+    grid_insert(df, h, c, d);
     return DS_OK;
 }
 
-/* The slot of depth h, or -1. */
-static int depth_index(const depth_fits *df, double h)
+/* The slot of value h, or -1. */
+static int grid_index(const grid_fits *df, double h)
 {
     for (int k = 0; k < df->n; k++)
-        if (fabs(df->H[k] / h - 1.0) < FIT_DEPTH_SAME)
+        if (grid_same(df->H[k], h))
             return k;
     return -1;
 }
 
-static void depth_fits_free(depth_fits *df)
+static void grid_fits_free(grid_fits *df)
 {
     for (int k = 0; k < df->n; k++) {
         ds_fit_result_free(&df->c[k]);
@@ -577,7 +645,7 @@ static void depth_fits_free(depth_fits *df)
     free(df);
 }
 
-static int least_misfit(const depth_fits *df)
+static int least_misfit(const grid_fits *df)
 {
     int k = 0;
     for (int i = 1; i < df->n; i++)
@@ -586,34 +654,51 @@ static int least_misfit(const depth_fits *df)
     return k;
 }
 
-/* Resample b's depth and diameter: the vertex in ln H of its least misfits
- * across the depths, and the diameter at its best depth. */
-static void depth_draw(const depth_fits *df, int b, double *H, double *D)
+/* Resample b's value and diameter: the vertex in u of its least misfits
+ * across the values, and the diameter at its best value. */
+static void grid_draw(const fit_grid *g, const grid_fits *df, int b, double *H, double *D)
 {
-    double y[FIT_DEPTHS + 2];
+    double y[FIT_GRID_MAX + 2];
     int k = 0;
     for (int i = 0; i < df->n; i++) {
         y[i] = df->d[i].S[b];
         if (y[i] < y[k])
             k = i;
     }
-    *H = log_vertex(df->H, y, df->n);
+    *H = grid_vertex(g, df->H, y, df->n);
     *D = df->d[k].D[b];
 }
 
-/* The depth's interval beyond the bootstrap's (dentsim/fit.h, Depth): the
- * depths whose misfit exceeds the least, S, by less than
+/* The 2.5 and 97.5 percentiles of v[B], their distances from x in g's u
+ * scaled by s, clipped to g's ends, into out; 0 or DS_ERR_NOMEM. */
+static int grid_percentiles(const fit_grid *g, const double *v, int B, double x, double s,
+                            double out[2], ds_error *err)
+{
+    double *c = malloc((size_t)B * sizeof *c);
+    if (!c)
+        return ds_error_set(err, DS_ERR_NOMEM, "fit: out of memory for the interval");
+    memcpy(c, v, (size_t)B * sizeof *c);
+    qsort(c, (size_t)B, sizeof *c, cmp_double);
+    out[0] = fmax(grid_scale(g, x, c[(size_t)floor(0.025 * (B - 1))], s), g->v[0]);
+    out[1] = fmin(grid_scale(g, x, c[(size_t)ceil(0.975 * (B - 1))], s), g->v[g->n - 1]);
+    free(c);
+    return DS_OK;
+}
+
+/* The value's interval beyond the bootstrap's (dentsim/fit.h, Depth): the
+ * values whose misfit exceeds the least, S, by less than
  * max(FIT_DEPTH_FLAT S, N, S - N) are not told apart (below the ball's
  * reach a deeper dent looks the same; N, the passages' noise in the
  * averaged passage, and S - N, the residual beyond it, what the model
- * misses — slip for one — can favour a depth as much; their diameters join
- * the diameter's interval), and the grid resolves ln H to half its step;
- * r->depth_interval holds the percentiles on entry.  Where the indistinct
- * depths reach the grid's top, deeper dents look alike: the interval's low
- * end is a lower bound. */
+ * misses — slip for one — can favour a value as much; their diameters join
+ * the diameter's interval), and the grid resolves u to half its step;
+ * e->interval holds the percentiles on entry.  Where the indistinct values
+ * reach the grid's top, larger values look alike: the interval's low end
+ * is a lower bound. */
 #define FIT_DEPTH_FLAT 0.1
 
-static void depth_bounds(const depth_fits *df, int kb, ds_fit_result *r)
+static void grid_bounds(const fit_grid *g, const grid_fits *df, int kb, ds_fit_result *r,
+                        grid_estimate *e)
 {
     double lo = df->H[kb], hi = df->H[kb], least = df->c[kb].misfit;
     double N = df->d[kb].noise;
@@ -626,29 +711,32 @@ static void depth_bounds(const depth_fits *df, int kb, ds_fit_result *r)
             r->diameter_interval[0] = fmin(r->diameter_interval[0], df->c[k].diameter);
             r->diameter_interval[1] = fmax(r->diameter_interval[1], df->c[k].diameter);
         }
-    double half = pow(DS_FIT_DEPTH_MAX / DS_FIT_DEPTH_MIN, 0.5 / (FIT_DEPTHS - 1));
-    r->depth_lower_bound = hi >= df->H[df->n - 1];
-    r->depth_interval[0] = fmax(fmin(r->depth_interval[0], lo / half), DS_FIT_DEPTH_MIN);
-    r->depth_interval[1] = fmin(fmax(r->depth_interval[1], hi * half), DS_FIT_DEPTH_MAX);
-    /* the depth fitted lies inside (an assumed depth may be off the grid) */
-    r->depth_interval[0] = fmin(r->depth_interval[0], r->depth);
-    r->depth_interval[1] = fmax(r->depth_interval[1], r->depth);
-    if (r->depth_lower_bound)
-        r->depth_interval[1] = fmax(r->depth_interval[1], DS_FIT_DEPTH_MAX);
+    double vmin = g->v[0], vmax = g->v[g->n - 1];
+    e->lower_bound = hi >= df->H[df->n - 1];
+    e->interval[0] = fmax(fmin(e->interval[0], grid_widen(g, lo, -1)), vmin);
+    e->interval[1] = fmin(fmax(e->interval[1], grid_widen(g, hi, 1)), vmax);
+    /* the value fitted lies inside (an assumed value may be off the grid) */
+    e->interval[0] = fmin(e->interval[0], df->H[kb]);
+    e->interval[1] = fmax(e->interval[1], df->H[kb]);
+    if (e->lower_bound)
+        e->interval[1] = fmax(e->interval[1], vmax);
 }
 
-/* r is the band loop's fit at the assumed depth H0 = r->depth, on the
- * passages fp with the draws dr: it is H0's entry (taken, not refitted:
- * the same passages, model runs and resamples would give it again), fp
- * serves every other depth, and dr is taken (emptied). */
-static int depth_stage(ds_fit_result *r, const fit_passages *fp, fit_draws *dr, fit_model *fm,
-                       const ds_config *cfg, const ds_fit_options *opt, ds_error *err)
+/* The stage over g: r is the fit at the value v_0 = *g->slot on the
+ * passages fp, with its draws dr; it is v_0's entry (taken, not refitted:
+ * the same passages, model runs and resamples would give it again) and fp
+ * serves every other value.  On success r is the fit kept (g->prefer's
+ * where the interval holds it, else the least misfit's), dr its draws,
+ * *g->slot its value, and e says where it comes from. */
+static int grid_stage(ds_fit_result *r, const fit_passages *fp, fit_draws *dr, fit_model *fm,
+                      const ds_config *cfg, const ds_fit_options *opt, const fit_grid *g,
+                      grid_estimate *e, ds_error *err)
 {
-    depth_fits *df = calloc(1, sizeof *df);
+    grid_fits *df = calloc(1, sizeof *df);
     if (!df)
         return ds_error_set(err, DS_ERR_NOMEM, "fit: out of memory");
-    double H0 = r->depth; /* the assumed depth: the configuration's */
-    /* H0's fit, inserted where the grid reaches it (or, off the grid,
+    double H0 = *g->slot;
+    /* v_0's fit, inserted where the grid reaches it (or, off the grid,
      * after the vertex: the vertex is the grid's) */
     ds_fit_result prior = *r;
     fit_draws prior_d = *dr;
@@ -657,87 +745,135 @@ static int depth_stage(ds_fit_result *r, const fit_passages *fp, fit_draws *dr, 
     r->averaged = r->model = NULL; /* prior owns them; r keeps its scalars */
     const ds_fit_result *base = &prior; /* the band's averaged passage and stage (a) */
     int st = DS_OK;
-    for (int k = 0; k < FIT_DEPTHS && !st; k++) {
-        double h = k == FIT_DEPTHS - 1
-                       ? DS_FIT_DEPTH_MAX
-                       : DS_FIT_DEPTH_MIN *
-                             pow(DS_FIT_DEPTH_MAX / DS_FIT_DEPTH_MIN, (double)k / (FIT_DEPTHS - 1));
-        if (!placed && fabs(h / H0 - 1.0) < FIT_DEPTH_SAME) {
-            depth_insert(df, H0, prior, prior_d);
+    for (int k = 0; k < g->n && !st; k++) {
+        if (!placed && grid_same(g->v[k], H0)) {
+            grid_insert(df, H0, prior, prior_d);
             placed = true;
         } else {
-            st = depth_fit(df, h, base, fp, fm, cfg, opt, err);
+            st = grid_fit(df, g, g->v[k], base, fp, fm, cfg, opt, err);
         }
     }
     if (!st) {
-        double y[FIT_DEPTHS + 2] = {0};
+        double y[FIT_GRID_MAX + 2] = {0};
         for (int k = 0; k < df->n; k++)
             y[k] = df->c[k].misfit;
-        double h = log_vertex(df->H, y, df->n);
-        if (df->n && depth_index(df, h) < 0)
-            st = depth_fit(df, h, base, fp, fm, cfg, opt, err);
+        double h = grid_vertex(g, df->H, y, df->n);
+        if (df->n && grid_index(df, h) < 0)
+            st = grid_fit(df, g, h, base, fp, fm, cfg, opt, err);
     }
     if (!placed && st) {
         ds_fit_result_free(&prior);
         draws_free(&prior_d);
-    } else if (!placed && depth_index(df, H0) < 0) {
-        depth_insert(df, H0, prior, prior_d);
-    } else if (!placed) { /* the vertex fell on H0: prior's fit replaces its own */
-        int k = depth_index(df, H0);
+    } else if (!placed && grid_index(df, H0) < 0) {
+        grid_insert(df, H0, prior, prior_d);
+    } else if (!placed) { /* the vertex fell on v_0: prior's fit replaces its own */
+        int k = grid_index(df, H0);
         ds_fit_result_free(&df->c[k]);
         draws_free(&df->d[k]);
         df->H[k] = H0, df->c[k] = prior, df->d[k] = prior_d;
     }
-    int k0 = depth_index(df, H0);
+    /* the value kept where the data cannot rule it out: g->prefer (cfg's),
+     * fitted too when neither on the grid nor the entry's */
+    double Hp = g->prefer;
+    if (!st && grid_index(df, Hp) < 0)
+        st = grid_fit(df, g, Hp, base, fp, fm, cfg, opt, err);
+    int k0 = grid_index(df, Hp);
+    if (!st && k0 < 0) /* the model cannot run there: the entry's value stands in */
+        k0 = grid_index(df, H0), Hp = H0;
     int kb = least_misfit(df);
     int B = df->n ? df->d[0].B : 0;
     double *Hb = st ? NULL : malloc(2 * (size_t)B * sizeof *Hb), *Db = Hb ? Hb + B : NULL;
     if (!st && !Hb)
         st = ds_error_set(err, DS_ERR_NOMEM, "fit: out of memory");
+    grid_estimate least = {0};
     if (!st) {
         for (int b = 0; b < B; b++)
-            depth_draw(df, b, &Hb[b], &Db[b]);
+            grid_draw(g, df, b, &Hb[b], &Db[b]);
         ds_fit_result *c = &df->c[kb];
         const fit_draws *d = &df->d[kb];
-        c->depth = df->H[kb];
         st = diameter_interval(d, Db, c->diameter, c->misfit, c->surface_speed / c->fs,
                                c->diameter_interval, err);
         double s = sqrt(fmax(1.0, c->misfit / fmax(d->noise, 1e-300)));
         if (!st)
-            st = percentiles(Hb, B, df->H[kb], s, DS_FIT_DEPTH_MIN, DS_FIT_DEPTH_MAX,
-                             c->depth_interval, err);
-        depth_bounds(df, kb, c);
+            st = grid_percentiles(g, Hb, B, df->H[kb], s, least.interval, err);
+        grid_bounds(g, df, kb, c, &least);
+        least.best = df->H[kb];
     }
     if (!st) {
-        /* the assumed depth unless the data rule it out: where they
+        /* the assumed value unless the data rule it out: where they
          * cannot tell it from the best, its fit is the result; where every
-         * depth of the grid is alike, the depth is not determined */
-        const ds_fit_result least = df->c[kb]; /* its scalars: its slot may move */
-        const ds_fit_result *c = &least;
-        bool inside = c->depth_interval[0] <= H0 && H0 <= c->depth_interval[1];
-        bool all = c->depth_interval[0] <= DS_FIT_DEPTH_MIN * (1.0 + FIT_DEPTH_SAME) &&
-                   c->depth_interval[1] >= DS_FIT_DEPTH_MAX * (1.0 - FIT_DEPTH_SAME);
+         * value of the grid is alike, the value is not determined */
+        const ds_fit_result lc = df->c[kb]; /* its scalars: its slot may move */
+        bool inside = least.interval[0] <= Hp && Hp <= least.interval[1];
+        bool all = least.interval[0] <= g->v[0] * (1.0 + FIT_DEPTH_SAME) &&
+                   least.interval[1] >= g->v[g->n - 1] * (1.0 - FIT_DEPTH_SAME);
         int kp = inside ? k0 : kb;
         ds_fit_result out = df->c[kp];
         df->c[kp] = (ds_fit_result){0};
-        out.depth_best = c->depth;
-        out.depth_samples = r->depth_samples;
-        out.depth_source = all      ? DS_FIT_DEPTH_UNDETERMINED
-                           : inside ? (kp == kb ? DS_FIT_DEPTH_ESTIMATED : DS_FIT_DEPTH_PRIOR)
-                                    : DS_FIT_DEPTH_ESTIMATED;
-        out.depth = df->H[kp];
-        out.depth_interval[0] = c->depth_interval[0];
-        out.depth_interval[1] = c->depth_interval[1];
-        out.depth_lower_bound = c->depth_lower_bound;
-        /* the least misfit's interval (the depth's uncertainty in it) and,
+        *dr = df->d[kp];
+        df->d[kp] = (fit_draws){0};
+        *e = least;
+        e->source = all      ? DS_FIT_DEPTH_UNDETERMINED
+                    : inside ? (kp == kb ? DS_FIT_DEPTH_ESTIMATED : DS_FIT_DEPTH_PRIOR)
+                             : DS_FIT_DEPTH_ESTIMATED;
+        *g->slot = df->H[kp];
+        /* the least misfit's interval (the value's uncertainty in it) and,
          * for the prior's fit, that fit's own bootstrap interval */
-        out.diameter_interval[0] = fmin(c->diameter_interval[0], out.diameter_interval[0]);
-        out.diameter_interval[1] = fmax(c->diameter_interval[1], out.diameter_interval[1]);
+        out.diameter_interval[0] = fmin(lc.diameter_interval[0], out.diameter_interval[0]);
+        out.diameter_interval[1] = fmax(lc.diameter_interval[1], out.diameter_interval[1]);
         ds_fit_result_free(r);
         *r = out;
     }
-    depth_fits_free(df);
+    grid_fits_free(df);
     free(Hb);
+    return st;
+}
+
+/* The depth stage (dentsim/fit.h, Depth): 7 depths log-spaced over
+ * [DS_FIT_DEPTH_MIN, DS_FIT_DEPTH_MAX] (the top exact). */
+static int depth_stage(ds_fit_result *r, const fit_passages *fp, fit_draws *dr, fit_model *fm,
+                       const ds_config *cfg, const ds_fit_options *opt, ds_error *err)
+{
+    fit_grid g = {.n = FIT_DEPTHS, .log = true, .slot = &fm->depth,
+                  .prefer = cfg->dents[0].depth};
+    for (int k = 0; k < FIT_DEPTHS; k++)
+        g.v[k] = k == FIT_DEPTHS - 1
+                     ? DS_FIT_DEPTH_MAX
+                     : DS_FIT_DEPTH_MIN *
+                           pow(DS_FIT_DEPTH_MAX / DS_FIT_DEPTH_MIN, (double)k / (FIT_DEPTHS - 1));
+    g.half = pow(DS_FIT_DEPTH_MAX / DS_FIT_DEPTH_MIN, 0.5 / (FIT_DEPTHS - 1));
+    grid_estimate e;
+    int st = grid_stage(r, fp, dr, fm, cfg, opt, &g, &e, err);
+    if (!st) {
+        r->depth_source = e.source;
+        r->depth_interval[0] = e.interval[0];
+        r->depth_interval[1] = e.interval[1];
+        r->depth_best = e.best;
+        r->depth_lower_bound = e.lower_bound;
+    }
+    return st;
+}
+
+/* The shoulder stage (dentsim/fit.h, Shoulder): H_s over 0 and
+ * DS_FIT_SHOULDER_MIN .. DS_FIT_SHOULDER_MAX doubling, at the depth kept. */
+static int shoulder_stage(ds_fit_result *r, const fit_passages *fp, fit_draws *dr,
+                          fit_model *fm, const ds_config *cfg, const ds_fit_options *opt,
+                          ds_error *err)
+{
+    fit_grid g = {.log = false, .u0 = FIT_SHOULDER_U0, .half = 0.5 * M_LN2,
+                  .slot = &fm->shoulder, .prefer = cfg->dents[0].shoulder_height};
+    g.v[g.n++] = 0.0;
+    for (double h = DS_FIT_SHOULDER_MIN; h <= DS_FIT_SHOULDER_MAX * (1.0 + 1e-9); h *= 2.0)
+        g.v[g.n++] = h;
+    grid_estimate e;
+    int st = grid_stage(r, fp, dr, fm, cfg, opt, &g, &e, err);
+    if (!st) {
+        r->shoulder_source = e.source;
+        r->shoulder_interval[0] = e.interval[0];
+        r->shoulder_interval[1] = e.interval[1];
+        r->shoulder_best = e.best;
+        r->shoulder_lower_bound = e.lower_bound;
+    }
     return st;
 }
 
@@ -809,13 +945,32 @@ int ds_fit_run(ds_fit_result *r, const double *x, size_t n, double fs, const ds_
             draws_free(&dr);
         }
     }
-    /* the depth only where the passage is resolved: over fewer samples a
-     * wider, shallower dent and a narrower, deeper one look alike */
-    if (!st && opt->estimate_depth) {
+    /* the depth, then the shoulder at the depth kept, only where the
+     * passage is resolved: over fewer samples a wider, shallower dent and a
+     * narrower, deeper one look alike, and the rim's events merge */
+    bool dent = !strcmp(opt->shape, "dent");
+    bool shoulder = opt->estimate_shoulder && dent;
+    best.depth_source = DS_FIT_DEPTH_GIVEN;
+    best.shoulder_source = dent ? DS_FIT_DEPTH_GIVEN : DS_FIT_SHOULDER_NONE;
+    if (!st && (opt->estimate_depth || shoulder)) {
         best.depth_samples = best.diameter * fs / best.surface_speed;
-        best.depth_source = DS_FIT_DEPTH_FEW_SAMPLES;
-        if (best.depth_samples >= FIT_DEPTH_MIN_SAMPLES)
+        bool resolved = best.depth_samples >= FIT_DEPTH_MIN_SAMPLES;
+        if (opt->estimate_depth)
+            best.depth_source = DS_FIT_DEPTH_FEW_SAMPLES;
+        if (shoulder)
+            best.shoulder_source = DS_FIT_DEPTH_FEW_SAMPLES;
+        /* the shoulder at cfg's depth, the depth at the shoulder kept, and
+         * the shoulder again where the depth moved: one parameter at a
+         * time from the band's fit, so that neither compensates for the
+         * other's assumed value (a 4 um shoulder taken for a 10.8 um depth
+         * with the shoulder assumed at 1 um: D 16 % long) */
+        double h_at = fm.depth;
+        if (resolved && shoulder)
+            st = shoulder_stage(&best, &best_fp, &best_dr, &fm, cfg, opt, err);
+        if (!st && resolved && opt->estimate_depth)
             st = depth_stage(&best, &best_fp, &best_dr, &fm, cfg, opt, err);
+        if (!st && resolved && shoulder && fm.depth != h_at)
+            st = shoulder_stage(&best, &best_fp, &best_dr, &fm, cfg, opt, err);
     }
     ds_fit_passages_free(&best_fp);
     draws_free(&best_dr);

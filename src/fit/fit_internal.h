@@ -91,7 +91,8 @@ double ds_fit_misfit(const double *a, const double *b, size_t m, long s0, long w
 #define FIT_MODEL_STORE 256 /* model runs kept for the other bands and depths */
 
 /* The model passage B(D) (dentsim/fit.h) into b[m], with dents fm->depth
- * deep.  The model's runs are kept by diameter and depth (up to
+ * deep and shoulders fm->shoulder high.  The model's runs are kept by
+ * diameter, depth and shoulder height (up to
  * FIT_MODEL_STORE), so a trial made in another band is not simulated
  * again; band and depth may change between calls. */
 typedef struct fit_model {
@@ -107,11 +108,13 @@ typedef struct fit_model {
     const double *kernel;      /* the recording's lag kernel in band, or NULL; borrowed */
     long kw;                   /* its half-width, samples */
     double depth;              /* H_d of the trial dents, m (cfg's first dent's at init) */
+    double shoulder;           /* their H_s, m (likewise) */
     ds_envelope_cache *cache;  /* owned */
     int runs;                  /* simulations made */
     int n_sig;                 /* runs kept */
     double sig_d[FIT_MODEL_STORE]; /* their diameters, m */
-    double sig_h[FIT_MODEL_STORE]; /* and depths, m */
+    double sig_h[FIT_MODEL_STORE]; /* depths, m */
+    double sig_s[FIT_MODEL_STORE]; /* and shoulder heights, m */
     ds_vec sig[FIT_MODEL_STORE];   /* their channel, owned */
 } fit_model;
 

@@ -48,6 +48,7 @@ int ds_fit_model_init(fit_model *fm, const ds_config *cfg, const ds_fit_options 
     fm->band[1] = band[1];
     fm->m = m;
     fm->depth = cfg->dents[0].depth;
+    fm->shoulder = cfg->dents[0].shoulder_height;
     fm->cache = ds_envelope_cache_alloc(64);
     if (!fm->cache)
         return ds_error_set(err, DS_ERR_NOMEM, "fit: out of memory");
@@ -76,6 +77,7 @@ static void trial_config(const fit_model *fm, double D, ds_config *c)
     double gap = cfg->dents[0].shoulder_location - 0.5 * cfg->dents[0].diameter;
     d->diameter = D;
     d->depth = fm->depth;
+    d->shoulder_height = fm->shoulder;
     d->shoulder_location = 0.5 * D + (gap > 0.0 ? gap : 0.0);
     c->operation.speed = fm->speed;
     c->operation.cage_angle = 0.0;
@@ -100,7 +102,7 @@ static int model_signal(fit_model *fm, double D, const ds_vec **out, ds_vec *own
                         ds_error *err)
 {
     for (int i = 0; i < fm->n_sig; i++)
-        if (fm->sig_d[i] == D && fm->sig_h[i] == fm->depth) {
+        if (fm->sig_d[i] == D && fm->sig_h[i] == fm->depth && fm->sig_s[i] == fm->shoulder) {
             *out = &fm->sig[i];
             return DS_OK;
         }
@@ -128,6 +130,7 @@ static int model_signal(fit_model *fm, double D, const ds_vec **out, ds_vec *own
         int i = fm->n_sig++;
         fm->sig_d[i] = D;
         fm->sig_h[i] = fm->depth;
+        fm->sig_s[i] = fm->shoulder;
         fm->sig[i] = cap.v;
         *out = &fm->sig[i];
     } else {
