@@ -108,8 +108,11 @@
  * Shoulder.  The shoulder height H_s (m; the raised rim z_s = H_s
  * exp(-||s| - s_s| / l_s), s_s and l_s cfg's, the crest kept s_s - a
  * outside the rim) is estimated in the same way and on the same passages
- * and resamples: at cfg's depth, before the depth (which is then fitted at
- * the height kept), and again at the depth kept where that moved; unless
+ * and resamples, after the depth (fitted at cfg's H_s), at the depth kept;
+ * where the depth moved from cfg's (it may make up for a wrong assumed
+ * H_s) the other order is tried too — H_s at cfg's depth, the depth at
+ * the H_s kept, H_s again where the depth moved — and the order of least
+ * misfit kept; unless
  * opt->estimate_shoulder is false (cfg's assumed), the shape is not "dent"
  * (no shoulder: DS_FIT_SHOULDER_NONE) or the passage spans fewer than 4
  * samples: the grid is 0 (no shoulder) and DS_FIT_SHOULDER_MIN doubling to

@@ -507,8 +507,8 @@ static int fit_in_band(ds_fit_result *r, fit_passages *fp, const double *x, size
 }
 
 /* The grid stages (dentsim/fit.h, Depth and Shoulder): a parameter of the
- * model (the shoulder height H_s, the depth H_d, H_s again where H_d moved)
- * fitted over a grid in the band kept, one code for both.  The fit of *r's
+ * model (the depth H_d, the shoulder height H_s; depth_shoulder orders
+ * them) fitted over a grid in the band kept, one code for both.  The fit of *r's
  * band is repeated at each value of the grid, at the vertex of the
  * misfit's parabola (in the grid's coordinate u) about the best and at
  * cfg's value when off the grid; the entry's value v_0 takes the fit given
@@ -877,6 +877,75 @@ static int shoulder_stage(ds_fit_result *r, const fit_passages *fp, fit_draws *d
     return st;
 }
 
+/* A deep copy of the fit c (its arrays) and its draws d into *c2, *d2. */
+static int fit_copy(const ds_fit_result *c, const fit_draws *d, ds_fit_result *c2,
+                    fit_draws *d2, ds_error *err)
+{
+    *c2 = *c;
+    *d2 = *d;
+    c2->averaged = malloc(2 * c->m * sizeof *c2->averaged);
+    c2->model = malloc(c->m * sizeof *c2->model);
+    d2->D = malloc(2 * (size_t)d->B * sizeof *d2->D);
+    if (!c2->averaged || !c2->model || !d2->D) {
+        free(c2->averaged), free(c2->model), free(d2->D);
+        *c2 = (ds_fit_result){0}, *d2 = (fit_draws){0};
+        return ds_error_set(err, DS_ERR_NOMEM, "fit: out of memory");
+    }
+    memcpy(c2->averaged, c->averaged, 2 * c->m * sizeof *c2->averaged);
+    memcpy(c2->model, c->model, c->m * sizeof *c2->model);
+    memcpy(d2->D, d->D, 2 * (size_t)d->B * sizeof *d2->D);
+    d2->S = d2->D + d->B;
+    return DS_OK;
+}
+
+/* The depth and the shoulder height (dentsim/fit.h, Depth, Shoulder),
+ * one at a time from the band's fit r (its passages fp, draws dr): the
+ * depth at cfg's shoulder, then the shoulder at the depth kept.  Where the
+ * depth moved from cfg's it may be making up for a wrong assumed shoulder
+ * (a 4 um shoulder taken for a 10.8 um depth with the shoulder assumed at
+ * 1 um: D 16 % long, and at that depth no other height fits better), so
+ * the other order is tried too — the shoulder at cfg's depth, the depth at
+ * the height kept, the shoulder again where the depth moved — and the
+ * order of least misfit kept (where the depth stays, the other order's
+ * first stage is the shoulder stage made, and the shoulder at cfg's depth
+ * fitted nothing the depth could have made up for). */
+static int depth_shoulder(ds_fit_result *r, const fit_passages *fp, fit_draws *dr,
+                          fit_model *fm, const ds_config *cfg, const ds_fit_options *opt,
+                          bool shoulder, ds_error *err)
+{
+    double h0 = fm->depth, s0 = fm->shoulder;
+    ds_fit_result r2 = {0};
+    fit_draws d2 = {0};
+    int st = DS_OK;
+    if (opt->estimate_depth && shoulder)
+        st = fit_copy(r, dr, &r2, &d2, err);
+    if (!st && opt->estimate_depth)
+        st = depth_stage(r, fp, dr, fm, cfg, opt, err);
+    double h1 = fm->depth;
+    if (!st && shoulder)
+        st = shoulder_stage(r, fp, dr, fm, cfg, opt, err);
+    if (!st && opt->estimate_depth && shoulder && h1 != h0) {
+        double h_a = fm->depth, s_a = fm->shoulder;
+        fm->depth = h0, fm->shoulder = s0;
+        st = shoulder_stage(&r2, fp, &d2, fm, cfg, opt, err);
+        if (!st)
+            st = depth_stage(&r2, fp, &d2, fm, cfg, opt, err);
+        if (!st && fm->depth != h0)
+            st = shoulder_stage(&r2, fp, &d2, fm, cfg, opt, err);
+        if (!st && r2.misfit < r->misfit) {
+            ds_fit_result_free(r);
+            draws_free(dr);
+            *r = r2, *dr = d2;
+            r2 = (ds_fit_result){0}, d2 = (fit_draws){0};
+        } else {
+            fm->depth = h_a, fm->shoulder = s_a;
+        }
+    }
+    ds_fit_result_free(&r2);
+    draws_free(&d2);
+    return st;
+}
+
 /* Relative width of r's interval, the choice among bands. */
 static double rel_width(const ds_fit_result *r)
 {
@@ -959,18 +1028,8 @@ int ds_fit_run(ds_fit_result *r, const double *x, size_t n, double fs, const ds_
             best.depth_source = DS_FIT_DEPTH_FEW_SAMPLES;
         if (shoulder)
             best.shoulder_source = DS_FIT_DEPTH_FEW_SAMPLES;
-        /* the shoulder at cfg's depth, the depth at the shoulder kept, and
-         * the shoulder again where the depth moved: one parameter at a
-         * time from the band's fit, so that neither compensates for the
-         * other's assumed value (a 4 um shoulder taken for a 10.8 um depth
-         * with the shoulder assumed at 1 um: D 16 % long) */
-        double h_at = fm.depth;
-        if (resolved && shoulder)
-            st = shoulder_stage(&best, &best_fp, &best_dr, &fm, cfg, opt, err);
-        if (!st && resolved && opt->estimate_depth)
-            st = depth_stage(&best, &best_fp, &best_dr, &fm, cfg, opt, err);
-        if (!st && resolved && shoulder && fm.depth != h_at)
-            st = shoulder_stage(&best, &best_fp, &best_dr, &fm, cfg, opt, err);
+        if (resolved)
+            st = depth_shoulder(&best, &best_fp, &best_dr, &fm, cfg, opt, shoulder, err);
     }
     ds_fit_passages_free(&best_fp);
     draws_free(&best_dr);
