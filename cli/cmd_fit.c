@@ -237,15 +237,22 @@ static char *result_json(const fit_args *a, const ds_config *cfg, const ds_fit_r
     cJSON_AddStringToObject(j, "source", a->file);
     cJSON_AddStringToObject(j, "race", race_word(r->race));
     cJSON_AddStringToObject(j, "shape", a->shape ? a->shape : "dent");
-    cJSON_AddStringToObject(j, "method", r->depth_source == DS_FIT_DEPTH_GIVEN
-                                             ? "model fit (GSL Brent over the diameter, seeded "
-                                               "by the entry-exit separation, the depth given); "
-                                               "interval: bootstrap over passages"
-                                             : "model fit (GSL Brent over the diameter, seeded "
-                                               "by the entry-exit separation, at each shoulder "
-                                               "height and depth of a grid where the passage "
-                                               "resolves them); "
-                                               "interval: bootstrap over passages");
+    /* the grids the fit searched: a value given (or a shape without
+     * shoulder) is not searched */
+    bool dgrid = r->depth_source != DS_FIT_DEPTH_GIVEN;
+    bool sgrid = r->shoulder_source != DS_FIT_DEPTH_GIVEN &&
+                 r->shoulder_source != DS_FIT_SHOULDER_NONE;
+    char method[256];
+    snprintf(method, sizeof method,
+             "model fit (GSL Brent over the diameter, seeded by the entry-exit separation%s%s%s); "
+             "interval: bootstrap over passages",
+             dgrid || sgrid ? ", at each " : "",
+             dgrid && sgrid ? "depth and shoulder height"
+             : dgrid        ? "depth"
+             : sgrid        ? "shoulder height"
+                            : "",
+             dgrid || sgrid ? " of a grid where the passage resolves them" : "");
+    cJSON_AddStringToObject(j, "method", method);
     cJSON_AddNumberToObject(j, "diameter_m", r->diameter);
     double iv[2] = {r->diameter_interval[0], r->diameter_interval[1]};
     cJSON_AddItemToObject(j, "diameter_interval_m", cJSON_CreateDoubleArray(iv, 2));

@@ -39,6 +39,9 @@ from concurrent.futures import ThreadPoolExecutor
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DOC = os.path.join(ROOT, "docs", "validation.md")
 FIG = os.path.join(ROOT, "docs", "figures", "fit_passage.png")
+if "-h" in sys.argv[1:] or "--help" in sys.argv[1:]:
+    print(__doc__.split("\n", 2)[2].split("\nSimulated")[0].rstrip())
+    sys.exit(0)
 args = [a for a in sys.argv[1:] if not a.startswith("-")]
 JOBS = max([int(a[2:]) for a in sys.argv[1:] if re.fullmatch(r"-j\d+", a)] or [1])
 QUICK = "--quick" in sys.argv

@@ -82,12 +82,16 @@ DEPTH_UM=2 sized outer_2dof_48k_1mm_depth2 1 outer 2dof 48 0 off --set dent.dept
 SHOULDER_UM=0 sized outer_2dof_12k_1mm_shoulder0 1 outer 2dof 12 0 off --set dent.shoulder_height=0um
 SHOULDER_UM=3 sized outer_2dof_12k_1mm_shoulder3 1 outer 2dof 12 0 off --set dent.shoulder_height=3um
 # --set dent.shoulder_height fixes it: assumed, not estimated (any form)
-for set in "dent.shoulder_height=1um" " dent1 . shoulder_height = 1 um"; do
+for set in "dent.shoulder_height=1um" "dent1.shoulder_height=1um" " dent1 . shoulder_height = 1 um"; do
   "$DENTSIM" fit "$W/outer_2dof_12k_1mm_shoulder3" --race outer --set "$set" --json > "$W/sh_given.json" 2>"$W/err" \
     && [ "$(json_get "$W/sh_given.json" "(j.get('assumed_shoulder_height_m'), j.get('shoulder_height_source'), 'shoulder_height_interval_m' in j)")" = "(1e-06, 'given', False)" ] \
     && ok "--set '$set': the shoulder assumed (assumed_shoulder_height_m 1e-06, source given)" \
     || fail "--set '$set': $(cat "$W/err") $(json_get "$W/sh_given.json" "(j.get('assumed_shoulder_height_m'), j.get('shoulder_height_source'))")"
 done
+# the method names the grids searched: the depth's, not the shoulder's given
+json_get "$W/sh_given.json" "j['method']" | grep -q 'at each depth of a grid' \
+  && ok "shoulder given: the method names the depth's grid only" \
+  || fail "shoulder given: method '$(json_get "$W/sh_given.json" "j['method']")'"
 # a passage of 1.4 samples does not resolve the depth (a wider, shallower
 # dent looks alike: 0.438 mm when it was estimated): assumed, and said so
 "$DENTSIM" run --no-plots -o "$W/small12" --set dent.diameter=0.2mm --set dent.race=inner \
@@ -105,6 +109,9 @@ for set in "dent.depth=5um" "dent1.depth=5um" " dent . depth = 5 um"; do
     && ok "--set '$set': the depth assumed (assumed_depth_m 5e-06, depth_source given)" \
     || fail "--set '$set': $(cat "$W/err") $(json_get "$W/assumed.json" "(j.get('assumed_depth_m'), j.get('depth_source'))")"
 done
+json_get "$W/assumed.json" "j['method']" | grep -q 'at each shoulder height of a grid' \
+  && ok "depth given: the method names the shoulder's grid only" \
+  || fail "depth given: method '$(json_get "$W/assumed.json" "j['method']")'"
 FITARGS="--shape rectangular" INTERVAL=yes
 sized rectangular_outer_5dof_48k_0.5mm 0.5 outer 5dof 48 0 off --set dent.shape=rectangular
 [ "$(json_get "$W/rectangular_outer_5dof_48k_0.5mm.json" "j.get('shoulder_height_source')")" = "no shoulder" ] \

@@ -116,16 +116,17 @@
  * opt->estimate_shoulder is false (cfg's assumed), the shape is not "dent"
  * (no shoulder: DS_FIT_SHOULDER_NONE) or the passage spans fewer than 4
  * samples: the grid is 0 (no shoulder) and DS_FIT_SHOULDER_MIN doubling to
- * DS_FIT_SHOULDER_MAX (0, 0.25 .. 8 um), the vertex and the grid's
- * half-step taken in u = asinh(H_s / 0.125 um) (linear through 0,
- * logarithmic above: ln 2 a step), the draws' percentiles scaled in u as
+ * DS_FIT_SHOULDER_MAX (0, 0.25 .. 8 um), the vertex taken in u =
+ * asinh(H_s / 0.125 um) (linear through 0, logarithmic above: ln 2 a
+ * step) and the interval widened by ln 2 / 2 in u either side, the draws' percentiles scaled in u as
  * the depth's in ln H, the indistinct set by the same rule; where that set
  * reaches 8 um higher shoulders look alike (shoulder_lower_bound), where the
  * interval is the whole grid the height is not determined (cfg's assumed).
  * A shoulder adds events at the rim and moves D (a higher shoulder, a
  * shorter fitted dent): the diameters of the heights not told apart join
- * D's interval, as the depths' do.  shoulder_source says where the model's
- * H_s comes from.
+ * D's interval, as the depths' do, and a stage after the first keeps the
+ * D interval the stage before it gave (the hull).  shoulder_source says
+ * where the model's H_s comes from.
  *
  * Units: SI, lengths in m, times in s, rates in Hz.  Threads: ds_fit_run
  * holds no shared state; calls may run side by side.
@@ -189,7 +190,8 @@ typedef struct ds_fit_result {
     bool depth_lower_bound;      /* deeper dents look alike: depth_interval[0] is a lower
                                     bound, [1] is DS_FIT_DEPTH_MAX */
     double depth_samples;        /* samples the passage spans, D f_s / v_d, when the depth
-                                    was to be estimated (under 4: it was not, header) */
+                                    or the shoulder was to be estimated (under 4: neither
+                                    was, header) */
     double shoulder_height;      /* H_s of the model fitted, m */
     ds_fit_depth_source shoulder_source;
     double shoulder_interval[2]; /* m, low, high (ESTIMATED and PRIOR only) */

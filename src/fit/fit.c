@@ -3,6 +3,7 @@
  * (dentsim/fit.h). */
 #include "fit/fit_internal.h"
 
+#include <assert.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -518,6 +519,7 @@ static int fit_in_band(ds_fit_result *r, fit_passages *fp, const double *x, size
  * value's fit where the interval holds it, else the least misfit's. */
 #define FIT_GRID_MAX 8 /* grid values; and the vertex, v_0 and cfg's when off the grid */
 #define FIT_DEPTHS 7
+_Static_assert(FIT_DEPTHS <= FIT_GRID_MAX, "the depth grid fits fit_grid");
 #define FIT_DEPTH_SAME 1e-3 /* values this close (relative) are one */
 #define FIT_DEPTH_MIN_SAMPLES 4.0 /* samples the passage spans, at least */
 #define FIT_SHOULDER_U0 0.125e-6 /* m: the shoulder's u = asinh(H / U0) */
@@ -585,15 +587,16 @@ static double grid_scale(const fit_grid *g, double x, double c, double s)
 
 typedef struct grid_fits {
     int n;
-    double H[FIT_GRID_MAX + 2];        /* m, increasing */
-    ds_fit_result c[FIT_GRID_MAX + 2]; /* owned */
-    fit_draws d[FIT_GRID_MAX + 2];     /* owned */
+    double H[FIT_GRID_MAX + 3];        /* m, increasing */
+    ds_fit_result c[FIT_GRID_MAX + 3]; /* owned */
+    fit_draws d[FIT_GRID_MAX + 3];     /* owned */
 } grid_fits;
 
 /* Put the fit c at value h, with its draws d, into df (kept in increasing
  * order); df takes c's arrays and d. */
 static void grid_insert(grid_fits *df, double h, ds_fit_result c, fit_draws d)
 {
+    assert(df->n < FIT_GRID_MAX + 3); /* the grid, the vertex, the entry, cfg's */
     int k = df->n++;
     while (k > 0 && df->H[k - 1] > h) {
         df->H[k] = df->H[k - 1], df->c[k] = df->c[k - 1], df->d[k] = df->d[k - 1];
@@ -658,7 +661,7 @@ static int least_misfit(const grid_fits *df)
  * across the values, and the diameter at its best value. */
 static void grid_draw(const fit_grid *g, const grid_fits *df, int b, double *H, double *D)
 {
-    double y[FIT_GRID_MAX + 2];
+    double y[FIT_GRID_MAX + 3];
     int k = 0;
     for (int i = 0; i < df->n; i++) {
         y[i] = df->d[i].S[b];
@@ -754,7 +757,7 @@ static int grid_stage(ds_fit_result *r, const fit_passages *fp, fit_draws *dr, f
         }
     }
     if (!st) {
-        double y[FIT_GRID_MAX + 2] = {0};
+        double y[FIT_GRID_MAX + 3] = {0};
         for (int k = 0; k < df->n; k++)
             y[k] = df->c[k].misfit;
         double h = grid_vertex(g, df->H, y, df->n);
@@ -829,6 +832,16 @@ static int grid_stage(ds_fit_result *r, const fit_passages *fp, fit_draws *dr, f
     return st;
 }
 
+/* A stage's estimate into the result's fields of its parameter. */
+static void grid_report(const grid_estimate *e, ds_fit_depth_source *source, double interval[2],
+                        double *best, bool *lower_bound)
+{
+    *source = e->source;
+    interval[0] = e->interval[0], interval[1] = e->interval[1];
+    *best = e->best;
+    *lower_bound = e->lower_bound;
+}
+
 /* The depth stage (dentsim/fit.h, Depth): 7 depths log-spaced over
  * [DS_FIT_DEPTH_MIN, DS_FIT_DEPTH_MAX] (the top exact). */
 static int depth_stage(ds_fit_result *r, const fit_passages *fp, fit_draws *dr, fit_model *fm,
@@ -844,13 +857,9 @@ static int depth_stage(ds_fit_result *r, const fit_passages *fp, fit_draws *dr, 
     g.half = pow(DS_FIT_DEPTH_MAX / DS_FIT_DEPTH_MIN, 0.5 / (FIT_DEPTHS - 1));
     grid_estimate e;
     int st = grid_stage(r, fp, dr, fm, cfg, opt, &g, &e, err);
-    if (!st) {
-        r->depth_source = e.source;
-        r->depth_interval[0] = e.interval[0];
-        r->depth_interval[1] = e.interval[1];
-        r->depth_best = e.best;
-        r->depth_lower_bound = e.lower_bound;
-    }
+    if (!st)
+        grid_report(&e, &r->depth_source, r->depth_interval, &r->depth_best,
+                    &r->depth_lower_bound);
     return st;
 }
 
@@ -863,17 +872,14 @@ static int shoulder_stage(ds_fit_result *r, const fit_passages *fp, fit_draws *d
     fit_grid g = {.log = false, .u0 = FIT_SHOULDER_U0, .half = 0.5 * M_LN2,
                   .slot = &fm->shoulder, .prefer = cfg->dents[0].shoulder_height};
     g.v[g.n++] = 0.0;
-    for (double h = DS_FIT_SHOULDER_MIN; h <= DS_FIT_SHOULDER_MAX * (1.0 + 1e-9); h *= 2.0)
+    for (double h = DS_FIT_SHOULDER_MIN;
+         h <= DS_FIT_SHOULDER_MAX * (1.0 + 1e-9) && g.n < FIT_GRID_MAX; h *= 2.0)
         g.v[g.n++] = h;
     grid_estimate e;
     int st = grid_stage(r, fp, dr, fm, cfg, opt, &g, &e, err);
-    if (!st) {
-        r->shoulder_source = e.source;
-        r->shoulder_interval[0] = e.interval[0];
-        r->shoulder_interval[1] = e.interval[1];
-        r->shoulder_best = e.best;
-        r->shoulder_lower_bound = e.lower_bound;
-    }
+    if (!st)
+        grid_report(&e, &r->shoulder_source, r->shoulder_interval, &r->shoulder_best,
+                    &r->shoulder_lower_bound);
     return st;
 }
 
@@ -896,6 +902,24 @@ static int fit_copy(const ds_fit_result *c, const fit_draws *d, ds_fit_result *c
     memcpy(d2->D, d->D, 2 * (size_t)d->B * sizeof *d2->D);
     d2->S = d2->D + d->B;
     return DS_OK;
+}
+
+/* A grid stage after the first: its fit's diameter interval keeps the
+ * uncertainty the earlier stages put in r's (the values they could not
+ * tell apart, dentsim/fit.h), as the header says D's interval carries it. */
+static int carry_stage(int (*stage)(ds_fit_result *, const fit_passages *, fit_draws *,
+                                    fit_model *, const ds_config *, const ds_fit_options *,
+                                    ds_error *),
+                       ds_fit_result *r, const fit_passages *fp, fit_draws *dr, fit_model *fm,
+                       const ds_config *cfg, const ds_fit_options *opt, ds_error *err)
+{
+    double lo = r->diameter_interval[0], hi = r->diameter_interval[1];
+    int st = stage(r, fp, dr, fm, cfg, opt, err);
+    if (!st) {
+        r->diameter_interval[0] = fmin(r->diameter_interval[0], lo);
+        r->diameter_interval[1] = fmax(r->diameter_interval[1], hi);
+    }
+    return st;
 }
 
 /* The depth and the shoulder height (dentsim/fit.h, Depth, Shoulder),
@@ -923,15 +947,16 @@ static int depth_shoulder(ds_fit_result *r, const fit_passages *fp, fit_draws *d
         st = depth_stage(r, fp, dr, fm, cfg, opt, err);
     double h1 = fm->depth;
     if (!st && shoulder)
-        st = shoulder_stage(r, fp, dr, fm, cfg, opt, err);
+        st = opt->estimate_depth ? carry_stage(shoulder_stage, r, fp, dr, fm, cfg, opt, err)
+                                 : shoulder_stage(r, fp, dr, fm, cfg, opt, err);
     if (!st && opt->estimate_depth && shoulder && h1 != h0) {
         double h_a = fm->depth, s_a = fm->shoulder;
         fm->depth = h0, fm->shoulder = s0;
         st = shoulder_stage(&r2, fp, &d2, fm, cfg, opt, err);
         if (!st)
-            st = depth_stage(&r2, fp, &d2, fm, cfg, opt, err);
+            st = carry_stage(depth_stage, &r2, fp, &d2, fm, cfg, opt, err);
         if (!st && fm->depth != h0)
-            st = shoulder_stage(&r2, fp, &d2, fm, cfg, opt, err);
+            st = carry_stage(shoulder_stage, &r2, fp, &d2, fm, cfg, opt, err);
         if (!st && r2.misfit < r->misfit) {
             ds_fit_result_free(r);
             draws_free(dr);
