@@ -156,6 +156,97 @@ static int analyse(ds_fit_options *fo, const fit_args *a, const ds_recording *re
 
 static const char *race_word(ds_race r) { return r == DS_RACE_OUTER ? "outer" : "inner"; }
 
+/* A grid stage's result (the depth's or the shoulder height's) and the
+ * words and keys the report gives it. */
+typedef struct grid_view {
+    const char *noun;  /* "depth", "shoulder" */
+    const char *high;  /* after "um": "" or " high" */
+    const char *alike; /* why the interval is a lower bound */
+    const char *few;   /* after "too few" */
+    const char *what;  /* "every WHAT from ... fits alike" */
+    double min, max;   /* the grid's ends, m */
+    const char *key;   /* the JSON keys' stem and the dent.* key of --set */
+    ds_fit_depth_source source;
+    double value, best; /* the model's and the least misfit's, m */
+    const double *interval; /* m */
+    bool lower_bound;
+} grid_view;
+
+static grid_view depth_view(const ds_fit_result *r)
+{
+    return (grid_view){"depth", "", "deeper dents look alike", " to tell the depth", "depth",
+                       DS_FIT_DEPTH_MIN, DS_FIT_DEPTH_MAX, "depth", r->depth_source, r->depth,
+                       r->depth_best, r->depth_interval, r->depth_lower_bound};
+}
+
+static grid_view shoulder_view(const ds_fit_result *r)
+{
+    return (grid_view){"shoulder", " high", "higher ones look alike", "", "height", 0.0,
+                       DS_FIT_SHOULDER_MAX, "shoulder_height", r->shoulder_source,
+                       r->shoulder_height, r->shoulder_best, r->shoulder_interval,
+                       r->shoulder_lower_bound};
+}
+
+/* The text report's line of a grid stage; samples, the passage's span. */
+static void grid_text(const grid_view *v, double samples, const char *shape)
+{
+    double um = v->value * 1e6;
+    switch (v->source) {
+    case DS_FIT_DEPTH_ESTIMATED:
+    case DS_FIT_DEPTH_PRIOR:
+        if (v->lower_bound)
+            printf("      %s at least %.2f um%s (%s)", v->noun, v->interval[0] * 1e6, v->high,
+                   v->alike);
+        else
+            printf("      %s %.2f-%.2f um%s", v->noun, v->interval[0] * 1e6,
+                   v->interval[1] * 1e6, v->high);
+        if (v->source == DS_FIT_DEPTH_ESTIMATED)
+            printf(", estimated: the model at %.2f um, the least misfit\n", um);
+        else
+            printf(": the model at the assumed %.2f um, which the data cannot tell from the "
+                   "least misfit's %.2f um\n", um, v->best * 1e6);
+        break;
+    case DS_FIT_DEPTH_FEW_SAMPLES:
+        printf("      %s %.2f um%s, assumed: the passage spans %.1f samples, too few%s (4 or "
+               "more)\n", v->noun, um, v->high, samples, v->few);
+        break;
+    case DS_FIT_DEPTH_UNDETERMINED:
+        printf("      %s %.2f um%s, assumed: every %s from %g to %g um fits alike\n", v->noun, um,
+               v->high, v->what, v->min * 1e6, v->max * 1e6);
+        break;
+    case DS_FIT_SHOULDER_NONE:
+        printf("      no %s: the %s shape has none\n", v->noun, shape ? shape : "dent");
+        break;
+    default:
+        printf("      %s %.2f um%s, assumed (--set dent.%s)\n", v->noun, um, v->high, v->key);
+    }
+}
+
+/* The JSON keys of a grid stage: KEY_m, KEY_source, and KEY_interval_m,
+ * KEY_is_lower_bound, KEY_least_misfit_m where it was estimated, else
+ * assumed_KEY_m. */
+static void grid_json(cJSON *j, const grid_view *v)
+{
+    static const char *const source[] = {"given",          "estimated", "prior kept",
+                                         "too few samples", "not determined", "no shoulder"};
+    char key[64];
+    snprintf(key, sizeof key, "%s_m", v->key);
+    cJSON_AddNumberToObject(j, key, v->value);
+    snprintf(key, sizeof key, "%s_source", v->key);
+    cJSON_AddStringToObject(j, key, source[v->source]);
+    if (v->source == DS_FIT_DEPTH_ESTIMATED || v->source == DS_FIT_DEPTH_PRIOR) {
+        snprintf(key, sizeof key, "%s_interval_m", v->key);
+        cJSON_AddItemToObject(j, key, cJSON_CreateDoubleArray(v->interval, 2));
+        snprintf(key, sizeof key, "%s_is_lower_bound", v->key);
+        cJSON_AddBoolToObject(j, key, v->lower_bound);
+        snprintf(key, sizeof key, "%s_least_misfit_m", v->key);
+        cJSON_AddNumberToObject(j, key, v->best);
+    } else {
+        snprintf(key, sizeof key, "assumed_%s_m", v->key);
+        cJSON_AddNumberToObject(j, key, v->value);
+    }
+}
+
 static void print_text(const fit_args *a, const ds_config *cfg, const ds_fit_result *r)
 {
     printf("dentsim fit — %s\n\n", a->file);
@@ -172,61 +263,9 @@ static void print_text(const fit_args *a, const ds_config *cfg, const ds_fit_res
     printf("  (b) model fit (%s model, shape %s): %.3f mm, misfit %.4f, %d simulations\n",
            cfg->model.type, a->shape ? a->shape : "dent", r->diameter * 1e3, r->misfit,
            r->simulations);
-    double lo = r->depth_interval[0] * 1e6, hi = r->depth_interval[1] * 1e6;
-    switch (r->depth_source) {
-    case DS_FIT_DEPTH_ESTIMATED:
-    case DS_FIT_DEPTH_PRIOR:
-        if (r->depth_lower_bound)
-            printf("      depth at least %.2f um (deeper dents look alike)", lo);
-        else
-            printf("      depth %.2f-%.2f um", lo, hi);
-        if (r->depth_source == DS_FIT_DEPTH_ESTIMATED)
-            printf(", estimated: the model at %.2f um, the least misfit\n", r->depth * 1e6);
-        else
-            printf(": the model at the assumed %.2f um, which the data cannot tell from the "
-                   "least misfit's %.2f um\n", r->depth * 1e6, r->depth_best * 1e6);
-        break;
-    case DS_FIT_DEPTH_FEW_SAMPLES:
-        printf("      depth %.2f um, assumed: the passage spans %.1f samples, too few to tell "
-               "the depth (4 or more)\n", r->depth * 1e6, r->depth_samples);
-        break;
-    case DS_FIT_DEPTH_UNDETERMINED:
-        printf("      depth %.2f um, assumed: every depth from %.1f to %.0f um fits alike\n",
-               r->depth * 1e6, DS_FIT_DEPTH_MIN * 1e6, DS_FIT_DEPTH_MAX * 1e6);
-        break;
-    default:
-        printf("      depth %.2f um, assumed (--set dent.depth)\n", r->depth * 1e6);
-    }
-    lo = r->shoulder_interval[0] * 1e6, hi = r->shoulder_interval[1] * 1e6;
-    switch (r->shoulder_source) {
-    case DS_FIT_DEPTH_ESTIMATED:
-    case DS_FIT_DEPTH_PRIOR:
-        if (r->shoulder_lower_bound)
-            printf("      shoulder at least %.2f um high (higher ones look alike)", lo);
-        else
-            printf("      shoulder %.2f-%.2f um high", lo, hi);
-        if (r->shoulder_source == DS_FIT_DEPTH_ESTIMATED)
-            printf(", estimated: the model at %.2f um, the least misfit\n",
-                   r->shoulder_height * 1e6);
-        else
-            printf(": the model at the assumed %.2f um, which the data cannot tell from the "
-                   "least misfit's %.2f um\n", r->shoulder_height * 1e6, r->shoulder_best * 1e6);
-        break;
-    case DS_FIT_DEPTH_FEW_SAMPLES:
-        printf("      shoulder %.2f um high, assumed: the passage spans %.1f samples, too few "
-               "(4 or more)\n", r->shoulder_height * 1e6, r->depth_samples);
-        break;
-    case DS_FIT_DEPTH_UNDETERMINED:
-        printf("      shoulder %.2f um high, assumed: every height from 0 to %.0f um fits "
-               "alike\n", r->shoulder_height * 1e6, DS_FIT_SHOULDER_MAX * 1e6);
-        break;
-    case DS_FIT_SHOULDER_NONE:
-        printf("      no shoulder: the %s shape has none\n", a->shape ? a->shape : "dent");
-        break;
-    default:
-        printf("      shoulder %.2f um high, assumed (--set dent.shoulder_height)\n",
-               r->shoulder_height * 1e6);
-    }
+    grid_view dv = depth_view(r), sv = shoulder_view(r);
+    grid_text(&dv, r->depth_samples, a->shape);
+    grid_text(&sv, r->depth_samples, a->shape);
 }
 
 static char *result_json(const fit_args *a, const ds_config *cfg, const ds_fit_result *r)
@@ -269,30 +308,11 @@ static char *result_json(const fit_args *a, const ds_config *cfg, const ds_fit_r
     cJSON_AddNumberToObject(j, "simulations", r->simulations);
     cJSON_AddStringToObject(j, "model", cfg->model.type);
     cJSON_AddStringToObject(j, "channel", ds_channel_name((int)cfg->output.channel));
-    static const char *const source[] = {"given",          "estimated", "prior kept",
-                                         "too few samples", "not determined", "no shoulder"};
-    cJSON_AddNumberToObject(j, "depth_m", r->depth);
-    cJSON_AddStringToObject(j, "depth_source", source[r->depth_source]);
+    grid_view dv = depth_view(r), sv = shoulder_view(r);
+    grid_json(j, &dv);
     if (r->depth_samples > 0.0)
         cJSON_AddNumberToObject(j, "passage_samples", r->depth_samples);
-    if (r->depth_source == DS_FIT_DEPTH_ESTIMATED || r->depth_source == DS_FIT_DEPTH_PRIOR) {
-        double dv[2] = {r->depth_interval[0], r->depth_interval[1]};
-        cJSON_AddItemToObject(j, "depth_interval_m", cJSON_CreateDoubleArray(dv, 2));
-        cJSON_AddBoolToObject(j, "depth_is_lower_bound", r->depth_lower_bound);
-        cJSON_AddNumberToObject(j, "depth_least_misfit_m", r->depth_best);
-    } else {
-        cJSON_AddNumberToObject(j, "assumed_depth_m", r->depth);
-    }
-    cJSON_AddNumberToObject(j, "shoulder_height_m", r->shoulder_height);
-    cJSON_AddStringToObject(j, "shoulder_height_source", source[r->shoulder_source]);
-    if (r->shoulder_source == DS_FIT_DEPTH_ESTIMATED || r->shoulder_source == DS_FIT_DEPTH_PRIOR) {
-        double sv[2] = {r->shoulder_interval[0], r->shoulder_interval[1]};
-        cJSON_AddItemToObject(j, "shoulder_height_interval_m", cJSON_CreateDoubleArray(sv, 2));
-        cJSON_AddBoolToObject(j, "shoulder_height_is_lower_bound", r->shoulder_lower_bound);
-        cJSON_AddNumberToObject(j, "shoulder_height_least_misfit_m", r->shoulder_best);
-    } else {
-        cJSON_AddNumberToObject(j, "assumed_shoulder_height_m", r->shoulder_height);
-    }
+    grid_json(j, &sv);
     cJSON_AddNumberToObject(j, "rpm", ds_rad_s_to_rpm(cfg->operation.speed));
     cJSON_AddItemToObject(j, "averaged_passage", cJSON_CreateDoubleArray(r->averaged, (int)r->m));
     cJSON_AddItemToObject(j, "fitted_passage", cJSON_CreateDoubleArray(r->model, (int)r->m));

@@ -109,14 +109,52 @@ def simulated_rows():
     return rows
 
 
+def grid_text(j, key):
+    """A grid stage's value (key "depth" or "shoulder_height"): its interval
+    (um) and the model's value, or why it is assumed."""
+    if f"{key}_interval_m" in j:
+        lo, hi = j[f"{key}_interval_m"]
+        iv = f"≥ {lo * 1e6:.2f}" if j.get(f"{key}_is_lower_bound") else f"{lo * 1e6:.2f}–{hi * 1e6:.2f}"
+        kept = ", prior kept" if j[f"{key}_source"] == "prior kept" else ""
+        return f"{iv} (model {j[f'{key}_m'] * 1e6:.2f}{kept})"
+    return f"{j[f'{key}_m'] * 1e6:g} assumed ({j[f'{key}_source']})"
+
+
 def depth_text(j):
-    """The depth's interval (um) and the model's depth, or why it is assumed."""
-    if "depth_interval_m" in j:
-        lo, hi = j["depth_interval_m"]
-        iv = f"≥ {lo * 1e6:.2f}" if j.get("depth_is_lower_bound") else f"{lo * 1e6:.2f}–{hi * 1e6:.2f}"
-        kept = ", prior kept" if j["depth_source"] == "prior kept" else ""
-        return f"{iv} (model {j['depth_m'] * 1e6:.2f}{kept})"
-    return f"{j['depth_m'] * 1e6:g} assumed ({j['depth_source']})"
+    return grid_text(j, "depth")
+
+
+class GridTally:
+    """One table of a grid stage's cases (key "depth" or "shoulder_height"),
+    each fitted with the value estimated (est) and assumed: the diameter's
+    errors against the truth t (m), the value's interval against its truth
+    h_m (m), and the counts over the table."""
+
+    def __init__(self, key):
+        self.key = key
+        self.n = self.within = self.inside_d = self.inside_h = self.within_assumed = self.estimated = 0
+
+    def cells(self, t, h_m, est, assumed):
+        """The row's cells from the diameter assumed to the truth inside,
+        and the value's "inside?" cell; the case counted."""
+        ea = assumed["diameter_m"] / t - 1
+        e = est["diameter_m"] / t - 1
+        lo, hi = est["diameter_interval_m"]
+        ins = lo <= t <= hi
+        if f"{self.key}_interval_m" in est:
+            hlo, hhi = est[f"{self.key}_interval_m"]
+            hin = hlo <= h_m <= hhi
+            self.estimated += 1
+            self.inside_h += hin
+            hcell = "yes" if hin else "**no**"
+        else:
+            hcell = "n/a"
+        self.n += 1
+        self.within += abs(e) <= 0.10
+        self.within_assumed += abs(ea) <= 0.10
+        self.inside_d += ins and abs(e) <= 0.10
+        return (f"{assumed['diameter_m'] * 1e3:.3f} | {100 * ea:+.1f} % | {est['diameter_m'] * 1e3:.3f} | "
+                f"{lo * 1e3:.3f}–{hi * 1e3:.3f} | {100 * e:+.1f} % | {'yes' if ins else '**no**'}"), hcell
 
 
 def fmt_sim(rows):
@@ -175,36 +213,18 @@ def depth_rows():
 def fmt_depth(rows):
     out = ["| D (mm) | depth (µm) | race | model | kHz | samples | fit mm, depth assumed 5 µm | error | fit mm, depth estimated | interval mm | error | truth inside? | depth µm (interval) | depth inside? |",
            "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    n = within = inside_d = inside_h = within_assumed = estimated = 0
+    g = GridTally("depth")
     for diam, h, race, model, rate, est, assumed in rows:
         span = samples_spanned(diam, rate)
-        t = diam * 1e-3
         if "error" in est or "error" in assumed:
             out.append(f"| {diam} | {h} | {race} | {model} | {rate} | {span:.1f} | failed: {est.get('error') or assumed.get('error')} | | | | | | | |")
             continue
-        ea = assumed["diameter_m"] / t - 1
-        e = est["diameter_m"] / t - 1
-        lo, hi = est["diameter_interval_m"]
-        ins = lo <= t <= hi
-        if "depth_interval_m" in est:
-            hlo, hhi = est["depth_interval_m"]
-            hin = hlo <= h * 1e-6 <= hhi
-            estimated += 1
-            inside_h += hin
-            hcell = "yes" if hin else "**no**"
-        else:
-            hcell = "n/a"
-        n += 1
-        within += abs(e) <= 0.10
-        within_assumed += abs(ea) <= 0.10
-        inside_d += ins and abs(e) <= 0.10
-        out.append(f"| {diam} | {h} | {race} | {model} | {rate} | {span:.1f} | {assumed['diameter_m'] * 1e3:.3f} | "
-                   f"{100 * ea:+.1f} % | {est['diameter_m'] * 1e3:.3f} | {lo * 1e3:.3f}–{hi * 1e3:.3f} | "
-                   f"{100 * e:+.1f} % | {'yes' if ins else '**no**'} | {depth_text(est)} | {hcell} |")
+        sizes, hcell = g.cells(diam * 1e-3, h * 1e-6, est, assumed)
+        out.append(f"| {diam} | {h} | {race} | {model} | {rate} | {span:.1f} | {sizes} | {depth_text(est)} | {hcell} |")
     out.append("")
-    out.append(f"Cases: {n}. Diameter within 10 % with the depth assumed at 5 µm: {within_assumed}; "
-               f"with it estimated: {within} ({inside_d} with the truth inside the interval); "
-               f"the depth inside its interval: {inside_h} of the {estimated} whose passage "
+    out.append(f"Cases: {g.n}. Diameter within 10 % with the depth assumed at 5 µm: {g.within_assumed}; "
+               f"with it estimated: {g.within} ({g.inside_d} with the truth inside the interval); "
+               f"the depth inside its interval: {g.inside_h} of the {g.estimated} whose passage "
                f"resolves it (4 samples or more).")
     return out
 
@@ -234,50 +254,21 @@ def shoulder_rows():
         return list(pool.map(one, cases))
 
 
-def shoulder_text(j):
-    """The shoulder height's interval (um) and the model's, or why it is assumed."""
-    if "shoulder_height_interval_m" in j:
-        lo, hi = j["shoulder_height_interval_m"]
-        iv = (f"≥ {lo * 1e6:.2f}" if j.get("shoulder_height_is_lower_bound")
-              else f"{lo * 1e6:.2f}–{hi * 1e6:.2f}")
-        kept = ", prior kept" if j["shoulder_height_source"] == "prior kept" else ""
-        return f"{iv} (model {j['shoulder_height_m'] * 1e6:.2f}{kept})"
-    return f"{j['shoulder_height_m'] * 1e6:g} assumed ({j['shoulder_height_source']})"
-
-
 def fmt_shoulder(rows):
     out = ["| H_s (µm) | race | model | kHz | fit mm, H_s assumed 1 µm | error | fit mm, H_s estimated | interval mm | error | truth inside? | H_s µm (interval) | H_s inside? | depth µm |",
            "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    n = within = inside_d = inside_h = within_assumed = estimated = 0
+    g = GridTally("shoulder_height")
     for h, race, model, rate, est, assumed in rows:
-        t = 1e-3
         if "error" in est or "error" in assumed:
             out.append(f"| {h} | {race} | {model} | {rate} | failed: {est.get('error') or assumed.get('error')} | | | | | | | | |")
             continue
-        ea = assumed["diameter_m"] / t - 1
-        e = est["diameter_m"] / t - 1
-        lo, hi = est["diameter_interval_m"]
-        ins = lo <= t <= hi
-        if "shoulder_height_interval_m" in est:
-            hlo, hhi = est["shoulder_height_interval_m"]
-            hin = hlo <= h * 1e-6 <= hhi
-            estimated += 1
-            inside_h += hin
-            hcell = "yes" if hin else "**no**"
-        else:
-            hcell = "n/a"
-        n += 1
-        within += abs(e) <= 0.10
-        within_assumed += abs(ea) <= 0.10
-        inside_d += ins and abs(e) <= 0.10
-        out.append(f"| {h} | {race} | {model} | {rate} | {assumed['diameter_m'] * 1e3:.3f} | "
-                   f"{100 * ea:+.1f} % | {est['diameter_m'] * 1e3:.3f} | {lo * 1e3:.3f}–{hi * 1e3:.3f} | "
-                   f"{100 * e:+.1f} % | {'yes' if ins else '**no**'} | {shoulder_text(est)} | {hcell} | "
+        sizes, hcell = g.cells(1e-3, h * 1e-6, est, assumed)
+        out.append(f"| {h} | {race} | {model} | {rate} | {sizes} | {grid_text(est, 'shoulder_height')} | {hcell} | "
                    f"{depth_text(est)} |")
     out.append("")
-    out.append(f"Cases: {n}. Diameter within 10 % with the shoulder assumed at 1 µm: {within_assumed}; "
-               f"with it estimated: {within} ({inside_d} with the truth inside the interval); "
-               f"the shoulder height inside its interval: {inside_h} of the {estimated} where it "
+    out.append(f"Cases: {g.n}. Diameter within 10 % with the shoulder assumed at 1 µm: {g.within_assumed}; "
+               f"with it estimated: {g.within} ({g.inside_d} with the truth inside the interval); "
+               f"the shoulder height inside its interval: {g.inside_h} of the {g.estimated} where it "
                f"was estimated (the others: not determined, or too few samples).")
     return out
 

@@ -2,48 +2,13 @@
 # dent.diameter the recording was simulated with): within 10 % and inside
 # the interval, on both races, 2-DOF and 5-DOF, 12 and 48 kHz, with slip
 # and noise (the full grid is examples/fit_validation.py's, docs/validation.md);
-# bad options and short records exit 2 naming what is wrong.
+# bad options and short records exit 2 naming what is wrong.  The recordings
+# earlier methods failed and the depth and shoulder estimates are
+# tests/test_fit_estimates.sh's.
 . "$DS_SOURCE_DIR/tests/lib.sh"
 W=$(mktemp -d "${TMPDIR:-/tmp}/ds_fit.XXXXXX")
 trap 'rm -rf "$W"' EXIT
-
-# sized NAME D_MM RACE MODEL KHZ SLIP SNR [RUN ARGS...]: simulate 1 s, fit, check
-# the diameter within 10 % and, unless INTERVAL=no, the interval holding it
-sized() {
-  local name=$1 d=$2 race=$3 model=$4 khz=$5 slip=$6 snr=$7; shift 7
-  local loc
-  loc=$("$PYTHON" -c "print('%gmm' % ($d / 2 + 0.02))")
-  "$DENTSIM" run --no-plots -o "$W/$name" --set "dent.diameter=${d}mm" --set "dent.race=$race" \
-    --set "model.type=$model" --set "simulation.sample_rate=${khz}kHz" --set "simulation.slip=$slip" \
-    --set "simulation.noise_snr=$snr" --set "simulation.duration=1s" \
-    --set "dent.shoulder_location=$loc" "$@" >/dev/null 2>"$W/err" \
-    || { fail "$name: dentsim run failed: $(cat "$W/err")"; return; }
-  if ! "$DENTSIM" fit "$W/$name" --race "$race" --set "model.type=$model" $FITARGS --json \
-       > "$W/$name.json" 2>"$W/err"; then
-    fail "$name: dentsim fit failed: $(cat "$W/err")"; return
-  fi
-  local got lo hi
-  got=$(json_get "$W/$name.json" "j['diameter_m']")
-  lo=$(json_get "$W/$name.json" "j['diameter_interval_m'][0]")
-  hi=$(json_get "$W/$name.json" "j['diameter_interval_m'][1]")
-  close "$got" "${d}e-3" 0.10 && ok "$name: diameter $got m within 10 % of ${d} mm" \
-    || fail "$name: diameter $got m, want ${d} mm within 10 %"
-  [ "$INTERVAL" = no ] && return
-  "$PYTHON" -c "import sys; lo,hi,t=map(float,sys.argv[1:]); sys.exit(0 if lo<=t<=hi else 1)" \
-    "$lo" "$hi" "${d}e-3" && ok "$name: interval [$lo, $hi] m holds ${d} mm" \
-    || fail "$name: interval [$lo, $hi] m misses ${d} mm"
-  if [ -n "$SHOULDER_UM" ]; then
-    # the shoulder height estimated (the oracle: the dent.shoulder_height simulated)
-    json_get "$W/$name.json" "1 if j['shoulder_height_source'] in ('estimated', 'prior kept') and j['shoulder_height_interval_m'][0] <= $SHOULDER_UM * 1e-6 <= j['shoulder_height_interval_m'][1] else 0" \
-      | grep -qx 1 && ok "$name: shoulder interval $(json_get "$W/$name.json" "j['shoulder_height_interval_m']") m holds $SHOULDER_UM um" \
-      || fail "$name: shoulder $(json_get "$W/$name.json" "(j.get('shoulder_height_m'), j.get('shoulder_height_source'), j.get('shoulder_height_interval_m'))") misses $SHOULDER_UM um"
-  fi
-  [ -z "$DEPTH_UM" ] && return
-  # the depth estimated (the oracle: the dent.depth simulated), its interval holding it
-  json_get "$W/$name.json" "1 if j['depth_interval_m'][0] <= $DEPTH_UM * 1e-6 <= j['depth_interval_m'][1] and (j['depth_is_lower_bound'] or j['depth_interval_m'][1] < 5 * j['depth_interval_m'][0]) else 0" \
-    | grep -qx 1 && ok "$name: depth interval $(json_get "$W/$name.json" "j['depth_interval_m']") m holds $DEPTH_UM um" \
-    || fail "$name: depth $(json_get "$W/$name.json" "(j.get('depth_m'), j.get('depth_interval_m'))") misses $DEPTH_UM um (or spans over 5x)"
-}
+. "$DS_SOURCE_DIR/tests/lib_fit.sh"
 
 FITARGS= INTERVAL=yes
 # with 1 % slip at 48 kHz the diameter comes out 2 % long (1.021 mm) beyond
@@ -54,44 +19,6 @@ FITARGS= INTERVAL=yes
 sized outer_2dof_48k_1mm_slip_20dB 1 outer 2dof 48 0.01 20dB
 sized inner_5dof_12k_2mm 2 inner 5dof 12 0 off
 sized outer_2dof_48k_0.2mm 0.2 outer 2dof 48 0 off
-# the failure classes of the passages' alignment (docs/model.md §14.1),
-# each of which the best-lag alignment with the bands from 0 Hz failed:
-# at 0 dB, aligned onto noise (0.977 mm, interval 0.946-0.995 mm);
-sized outer_2dof_48k_1mm_slip_0dB 1 outer 2dof 48 0.01 0dB
-# the inner race with slip on the 2-DOF model, passages out of the load
-# zone aligned onto noise (1.911 mm, 1.640-1.984; 0.946 mm, 0.883-0.975);
-sized inner_2dof_12k_2mm_slip_20dB 2 inner 2dof 12 0.01 20dB
-sized inner_2dof_48k_1mm_slip_20dB 1 inner 2dof 48 0.01 20dB
-# the 5-DOF slow modes below fs/32, which slip smears (1.055 mm, 1.037-1.073)
-sized outer_5dof_48k_1mm_slip_20dB 1 outer 5dof 48 0.01 20dB
-# at 0 dB the lags' posteriors spread the recording's passages, which the
-# model's are not: sized 1.119 mm (interval 0.228-1.242) until the model's
-# average was smeared by the recording's lag kernel (docs/model.md §14.3)
-sized outer_5dof_12k_1mm_slip_0dB 1 outer 5dof 12 0.01 0dB
-# dents deeper and shallower than the default 5 um, the depth left to the
-# fit (docs/model.md §14.5): with the depth assumed at 5 um the 20 um dent
-# was sized 0.889 mm (0.847-0.923) and the 2 um one 1.064 mm (1.045-1.082,
-# noiseless); 20 um is below the reach of the ball into a 1 mm dent (about
-# 31 um for a flat bottom, less for the sine), so deeper looks alike
-DEPTH_UM=20 sized outer_2dof_48k_1mm_depth20_20dB 1 outer 2dof 48 0 20dB --set dent.depth=20um
-DEPTH_UM=2 sized outer_2dof_48k_1mm_depth2 1 outer 2dof 48 0 off --set dent.depth=2um
-# shoulders other than the default 1 um, the height left to the fit
-# (docs/model.md §14.6): none, and 3 um, which with the shoulder assumed
-# at 1 um the depth stage took for a 10.8 um depth (a 4 um shoulder at
-# 12 kHz: 1.164 mm, 1.089-1.237, the truth outside)
-SHOULDER_UM=0 sized outer_2dof_12k_1mm_shoulder0 1 outer 2dof 12 0 off --set dent.shoulder_height=0um
-SHOULDER_UM=3 sized outer_2dof_12k_1mm_shoulder3 1 outer 2dof 12 0 off --set dent.shoulder_height=3um
-# --set dent.shoulder_height fixes it: assumed, not estimated (any form)
-for set in "dent.shoulder_height=1um" "dent1.shoulder_height=1um" " dent1 . shoulder_height = 1 um"; do
-  "$DENTSIM" fit "$W/outer_2dof_12k_1mm_shoulder3" --race outer --set "$set" --json > "$W/sh_given.json" 2>"$W/err" \
-    && [ "$(json_get "$W/sh_given.json" "(j.get('assumed_shoulder_height_m'), j.get('shoulder_height_source'), 'shoulder_height_interval_m' in j)")" = "(1e-06, 'given', False)" ] \
-    && ok "--set '$set': the shoulder assumed (assumed_shoulder_height_m 1e-06, source given)" \
-    || fail "--set '$set': $(cat "$W/err") $(json_get "$W/sh_given.json" "(j.get('assumed_shoulder_height_m'), j.get('shoulder_height_source'))")"
-done
-# the method names the grids searched: the depth's, not the shoulder's given
-json_get "$W/sh_given.json" "j['method']" | grep -q 'at each depth of a grid' \
-  && ok "shoulder given: the method names the depth's grid only" \
-  || fail "shoulder given: method '$(json_get "$W/sh_given.json" "j['method']")'"
 # a passage of 1.4 samples does not resolve the depth (a wider, shallower
 # dent looks alike: 0.438 mm when it was estimated): assumed, and said so
 "$DENTSIM" run --no-plots -o "$W/small12" --set dent.diameter=0.2mm --set dent.race=inner \
@@ -101,17 +28,6 @@ json_get "$W/sh_given.json" "j['method']" | grep -q 'at each depth of a grid' \
 json_get "$W/inner_5dof_12k_0.2mm.json" "1 if j['depth_source'] == 'too few samples' and j['shoulder_height_source'] == 'too few samples' and j['passage_samples'] < 4 and 'depth_interval_m' not in j and 'shoulder_height_interval_m' not in j else 0" \
   | grep -qx 1 && ok "0.2 mm at 12 kHz (1.4 samples): the depth and shoulder assumed, their source says why" \
   || fail "0.2 mm at 12 kHz: $(json_get "$W/inner_5dof_12k_0.2mm.json" "(j.get('depth_source'), j.get('passage_samples'))")"
-# --set dent.depth fixes the depth: assumed, not estimated
-# in any form the configuration takes (dent1 is the first dent; spaces)
-for set in "dent.depth=5um" "dent1.depth=5um" " dent . depth = 5 um"; do
-  "$DENTSIM" fit "$W/outer_2dof_48k_1mm_depth2" --race outer --set "$set" --json > "$W/assumed.json" 2>"$W/err" \
-    && [ "$(json_get "$W/assumed.json" "(j.get('assumed_depth_m'), j.get('depth_source'))")" = "(5e-06, 'given')" ] \
-    && ok "--set '$set': the depth assumed (assumed_depth_m 5e-06, depth_source given)" \
-    || fail "--set '$set': $(cat "$W/err") $(json_get "$W/assumed.json" "(j.get('assumed_depth_m'), j.get('depth_source'))")"
-done
-json_get "$W/assumed.json" "j['method']" | grep -q 'at each shoulder height of a grid' \
-  && ok "depth given: the method names the shoulder's grid only" \
-  || fail "depth given: method '$(json_get "$W/assumed.json" "j['method']")'"
 FITARGS="--shape rectangular" INTERVAL=yes
 sized rectangular_outer_5dof_48k_0.5mm 0.5 outer 5dof 48 0 off --set dent.shape=rectangular
 [ "$(json_get "$W/rectangular_outer_5dof_48k_0.5mm.json" "j.get('shoulder_height_source')")" = "no shoulder" ] \

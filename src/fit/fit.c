@@ -189,9 +189,22 @@ static double parabola_vertex(double x0, double x1, double x2, double y0, double
     return fmin(fmax(x, x0), x2);
 }
 
-/* The vertex in ln v of the parabola through the least of y[] and its
- * neighbours, v[] increasing (n >= 1): exp of it, or the end point. */
-static double log_vertex(const double *v, const double *y, int n)
+/* The coordinate u in which a fitted value v is interpolated and its
+ * interval scaled: u = ln v (the diameter, the depth), else asinh(v / u0),
+ * linear through 0 (the shoulder height, which may be 0). */
+typedef struct fit_axis {
+    bool log;
+    double u0; /* m */
+} fit_axis;
+
+static const fit_axis log_axis = {.log = true};
+
+static double axis_u(const fit_axis *a, double v) { return a->log ? log(v) : asinh(v / a->u0); }
+static double axis_v(const fit_axis *a, double u) { return a->log ? exp(u) : a->u0 * sinh(u); }
+
+/* The vertex in u of the parabola through the least of y[] and its
+ * neighbours, v[] increasing (n >= 1), or the end point. */
+static double axis_vertex(const fit_axis *a, const double *v, const double *y, int n)
 {
     int k = 0;
     for (int i = 1; i < n; i++)
@@ -199,8 +212,32 @@ static double log_vertex(const double *v, const double *y, int n)
             k = i;
     if (k == 0 || k == n - 1)
         return v[k];
-    return exp(parabola_vertex(log(v[k - 1]), log(v[k]), log(v[k + 1]), y[k - 1], y[k],
-                               y[k + 1]));
+    return axis_v(a, parabola_vertex(axis_u(a, v[k - 1]), axis_u(a, v[k]), axis_u(a, v[k + 1]),
+                                     y[k - 1], y[k], y[k + 1]));
+}
+
+/* c's distance from x in u scaled by s. */
+static double axis_scale(const fit_axis *a, double x, double c, double s)
+{
+    if (a->log)
+        return x * pow(c / x, s);
+    return axis_v(a, axis_u(a, x) + s * (axis_u(a, c) - axis_u(a, x)));
+}
+
+/* The 2.5 and 97.5 percentiles of v[B], their distances from x in a's u
+ * scaled by s, clipped to [lo, hi], into out; 0 or DS_ERR_NOMEM. */
+static int axis_percentiles(const fit_axis *a, const double *v, int B, double x, double s,
+                            double lo, double hi, double out[2], ds_error *err)
+{
+    double *c = malloc((size_t)B * sizeof *c);
+    if (!c)
+        return ds_error_set(err, DS_ERR_NOMEM, "fit: out of memory for the interval");
+    memcpy(c, v, (size_t)B * sizeof *c);
+    qsort(c, (size_t)B, sizeof *c, cmp_double);
+    out[0] = fmax(axis_scale(a, x, c[(size_t)floor(0.025 * (B - 1))], s), lo);
+    out[1] = fmin(axis_scale(a, x, c[(size_t)ceil(0.975 * (B - 1))], s), hi);
+    free(c);
+    return DS_OK;
 }
 
 /* The vertex of the parabola in ln D through the best trial of S[] and its
@@ -212,7 +249,7 @@ static double vertex(const trials *t, const int *idx, const double *S)
         D[i] = t->D[idx[i]];
         y[i] = S[idx[i]];
     }
-    return log_vertex(D, y, t->n);
+    return axis_vertex(&log_axis, D, y, t->n);
 }
 
 /* sum_j (a_j - A_j)^2 / sum_j (A_j - mean A)^2: a resample's average a[m]
@@ -296,22 +333,6 @@ static int bootstrap(const trials *t, const fit_passages *fp, const ds_fit_optio
     return st;
 }
 
-/* The 2.5 and 97.5 percentiles of v[B] > 0, their distances from x in
- * ln v scaled by s, clipped to [lo, hi], into out; 0 or DS_ERR_NOMEM. */
-static int percentiles(const double *v, int B, double x, double s, double lo, double hi,
-                       double out[2], ds_error *err)
-{
-    double *c = malloc((size_t)B * sizeof *c);
-    if (!c)
-        return ds_error_set(err, DS_ERR_NOMEM, "fit: out of memory for the interval");
-    memcpy(c, v, (size_t)B * sizeof *c);
-    qsort(c, (size_t)B, sizeof *c, cmp_double);
-    out[0] = fmax(x * pow(c[(size_t)floor(0.025 * (B - 1))] / x, s), lo);
-    out[1] = fmin(x * pow(c[(size_t)ceil(0.975 * (B - 1))] / x, s), hi);
-    free(c);
-    return DS_OK;
-}
-
 /* The interval of D (dentsim/fit.h) from the draws D[B]: the residual
  * beyond what the passages' noise explains scales the percentiles' spread
  * in ln D by sqrt(S(D) / noise), and the timing resolution, half a sample
@@ -320,7 +341,7 @@ static int diameter_interval(const fit_draws *dr, const double *D_b, double D, d
                              double step, double out[2], ds_error *err)
 {
     double s = sqrt(fmax(1.0, S_D / fmax(dr->noise, 1e-300)));
-    int st = percentiles(D_b, dr->B, D, s, dr->lo, dr->hi, out, err);
+    int st = axis_percentiles(&log_axis, D_b, dr->B, D, s, dr->lo, dr->hi, out, err);
     out[0] = fmin(out[0], D - 0.5 * step);
     out[1] = fmax(out[1], D + 0.5 * step);
     return st;
@@ -530,8 +551,7 @@ _Static_assert(FIT_DEPTHS <= FIT_GRID_MAX, "the depth grid fits fit_grid");
 typedef struct fit_grid {
     int n;
     double v[FIT_GRID_MAX]; /* m, increasing */
-    bool log;               /* u = ln v, else asinh(v / u0) */
-    double u0;              /* m */
+    fit_axis axis;          /* the coordinate u of the values */
     double half;            /* half a grid step: a factor (log), else in u */
     double *slot;           /* fm's field the grid varies (fm->depth, fm->shoulder) */
     double prefer;          /* the value kept where the interval holds it: cfg's */
@@ -545,8 +565,6 @@ typedef struct grid_estimate {
     bool lower_bound;
 } grid_estimate;
 
-static double grid_u(const fit_grid *g, double v) { return g->log ? log(v) : asinh(v / g->u0); }
-static double grid_v(const fit_grid *g, double u) { return g->log ? exp(u) : g->u0 * sinh(u); }
 
 /* Whether a and b are one value of the grid (relative FIT_DEPTH_SAME;
  * 0 only itself). */
@@ -555,34 +573,12 @@ static bool grid_same(double a, double b)
     return b == 0.0 ? a == 0.0 : fabs(a / b - 1.0) < FIT_DEPTH_SAME;
 }
 
-/* The vertex in u of the parabola through the least of y[] and its
- * neighbours, v[] increasing (n >= 1), or the end point. */
-static double grid_vertex(const fit_grid *g, const double *v, const double *y, int n)
-{
-    int k = 0;
-    for (int i = 1; i < n; i++)
-        if (y[i] < y[k])
-            k = i;
-    if (k == 0 || k == n - 1)
-        return v[k];
-    return grid_v(g, parabola_vertex(grid_u(g, v[k - 1]), grid_u(g, v[k]), grid_u(g, v[k + 1]),
-                                     y[k - 1], y[k], y[k + 1]));
-}
-
 /* x moved half a grid step down (dir -1) or up (+1). */
 static double grid_widen(const fit_grid *g, double x, int dir)
 {
-    if (g->log)
+    if (g->axis.log)
         return dir < 0 ? x / g->half : x * g->half;
-    return grid_v(g, grid_u(g, x) + dir * g->half);
-}
-
-/* c's distance from x in u scaled by s. */
-static double grid_scale(const fit_grid *g, double x, double c, double s)
-{
-    if (g->log)
-        return x * pow(c / x, s);
-    return grid_v(g, grid_u(g, x) + s * (grid_u(g, c) - grid_u(g, x)));
+    return axis_v(&g->axis, axis_u(&g->axis, x) + dir * g->half);
 }
 
 typedef struct grid_fits {
@@ -668,24 +664,8 @@ static void grid_draw(const fit_grid *g, const grid_fits *df, int b, double *H, 
         if (y[i] < y[k])
             k = i;
     }
-    *H = grid_vertex(g, df->H, y, df->n);
+    *H = axis_vertex(&g->axis, df->H, y, df->n);
     *D = df->d[k].D[b];
-}
-
-/* The 2.5 and 97.5 percentiles of v[B], their distances from x in g's u
- * scaled by s, clipped to g's ends, into out; 0 or DS_ERR_NOMEM. */
-static int grid_percentiles(const fit_grid *g, const double *v, int B, double x, double s,
-                            double out[2], ds_error *err)
-{
-    double *c = malloc((size_t)B * sizeof *c);
-    if (!c)
-        return ds_error_set(err, DS_ERR_NOMEM, "fit: out of memory for the interval");
-    memcpy(c, v, (size_t)B * sizeof *c);
-    qsort(c, (size_t)B, sizeof *c, cmp_double);
-    out[0] = fmax(grid_scale(g, x, c[(size_t)floor(0.025 * (B - 1))], s), g->v[0]);
-    out[1] = fmin(grid_scale(g, x, c[(size_t)ceil(0.975 * (B - 1))], s), g->v[g->n - 1]);
-    free(c);
-    return DS_OK;
 }
 
 /* The value's interval beyond the bootstrap's (dentsim/fit.h, Depth): the
@@ -760,7 +740,7 @@ static int grid_stage(ds_fit_result *r, const fit_passages *fp, fit_draws *dr, f
         double y[FIT_GRID_MAX + 3] = {0};
         for (int k = 0; k < df->n; k++)
             y[k] = df->c[k].misfit;
-        double h = grid_vertex(g, df->H, y, df->n);
+        double h = axis_vertex(&g->axis, df->H, y, df->n);
         if (df->n && grid_index(df, h) < 0)
             st = grid_fit(df, g, h, base, fp, fm, cfg, opt, err);
     }
@@ -798,7 +778,8 @@ static int grid_stage(ds_fit_result *r, const fit_passages *fp, fit_draws *dr, f
                                c->diameter_interval, err);
         double s = sqrt(fmax(1.0, c->misfit / fmax(d->noise, 1e-300)));
         if (!st)
-            st = grid_percentiles(g, Hb, B, df->H[kb], s, least.interval, err);
+            st = axis_percentiles(&g->axis, Hb, B, df->H[kb], s, g->v[0], g->v[g->n - 1],
+                                  least.interval, err);
         grid_bounds(g, df, kb, c, &least);
         least.best = df->H[kb];
     }
@@ -847,7 +828,7 @@ static void grid_report(const grid_estimate *e, ds_fit_depth_source *source, dou
 static int depth_stage(ds_fit_result *r, const fit_passages *fp, fit_draws *dr, fit_model *fm,
                        const ds_config *cfg, const ds_fit_options *opt, ds_error *err)
 {
-    fit_grid g = {.n = FIT_DEPTHS, .log = true, .slot = &fm->depth,
+    fit_grid g = {.n = FIT_DEPTHS, .axis = log_axis, .slot = &fm->depth,
                   .prefer = cfg->dents[0].depth};
     for (int k = 0; k < FIT_DEPTHS; k++)
         g.v[k] = k == FIT_DEPTHS - 1
@@ -869,7 +850,7 @@ static int shoulder_stage(ds_fit_result *r, const fit_passages *fp, fit_draws *d
                           fit_model *fm, const ds_config *cfg, const ds_fit_options *opt,
                           ds_error *err)
 {
-    fit_grid g = {.log = false, .u0 = FIT_SHOULDER_U0, .half = 0.5 * M_LN2,
+    fit_grid g = {.axis = {.u0 = FIT_SHOULDER_U0}, .half = 0.5 * M_LN2,
                   .slot = &fm->shoulder, .prefer = cfg->dents[0].shoulder_height};
     g.v[g.n++] = 0.0;
     for (double h = DS_FIT_SHOULDER_MIN;

@@ -1,0 +1,62 @@
+# test_fit_estimates.sh — dentsim fit on the recordings each earlier method
+# failed (the failure classes of the passages' alignment, docs/model.md
+# §14.1, 14.3) and its depth and shoulder estimates (§14.5, 14.6), each
+# checked against the dent the recording was simulated with; the forms
+# of --set that fix the depth or the height.  tests/test_fit.sh holds
+# the interface, the run-directory and the bad-input checks.
+. "$DS_SOURCE_DIR/tests/lib.sh"
+. "$DS_SOURCE_DIR/tests/lib_fit.sh"
+W=$(mktemp -d "${TMPDIR:-/tmp}/ds_fit_est.XXXXXX")
+trap 'rm -rf "$W"' EXIT
+
+FITARGS= INTERVAL=yes
+# the failure classes of the passages' alignment (docs/model.md §14.1),
+# each of which the best-lag alignment with the bands from 0 Hz failed:
+# at 0 dB, aligned onto noise (0.977 mm, interval 0.946-0.995 mm);
+sized outer_2dof_48k_1mm_slip_0dB 1 outer 2dof 48 0.01 0dB
+# the inner race with slip on the 2-DOF model, passages out of the load
+# zone aligned onto noise (1.911 mm, 1.640-1.984; 0.946 mm, 0.883-0.975);
+sized inner_2dof_12k_2mm_slip_20dB 2 inner 2dof 12 0.01 20dB
+sized inner_2dof_48k_1mm_slip_20dB 1 inner 2dof 48 0.01 20dB
+# the 5-DOF slow modes below fs/32, which slip smears (1.055 mm, 1.037-1.073)
+sized outer_5dof_48k_1mm_slip_20dB 1 outer 5dof 48 0.01 20dB
+# at 0 dB the lags' posteriors spread the recording's passages, which the
+# model's are not: sized 1.119 mm (interval 0.228-1.242) until the model's
+# average was smeared by the recording's lag kernel (docs/model.md §14.3)
+sized outer_5dof_12k_1mm_slip_0dB 1 outer 5dof 12 0.01 0dB
+# dents deeper and shallower than the default 5 um, the depth left to the
+# fit (docs/model.md §14.5): with the depth assumed at 5 um the 20 um dent
+# was sized 0.889 mm (0.847-0.923) and the 2 um one 1.064 mm (1.045-1.082,
+# noiseless); 20 um is below the reach of the ball into a 1 mm dent (about
+# 31 um for a flat bottom, less for the sine), so deeper looks alike
+DEPTH_UM=20 sized outer_2dof_48k_1mm_depth20_20dB 1 outer 2dof 48 0 20dB --set dent.depth=20um
+DEPTH_UM=2 sized outer_2dof_48k_1mm_depth2 1 outer 2dof 48 0 off --set dent.depth=2um
+# shoulders other than the default 1 um, the height left to the fit
+# (docs/model.md §14.6): none, and 3 um, which with the shoulder assumed
+# at 1 um the depth stage took for a 10.8 um depth (a 4 um shoulder at
+# 12 kHz: 1.164 mm, 1.089-1.237, the truth outside)
+SHOULDER_UM=0 sized outer_2dof_12k_1mm_shoulder0 1 outer 2dof 12 0 off --set dent.shoulder_height=0um
+SHOULDER_UM=3 sized outer_2dof_12k_1mm_shoulder3 1 outer 2dof 12 0 off --set dent.shoulder_height=3um
+# --set dent.shoulder_height fixes it: assumed, not estimated (any form)
+for set in "dent.shoulder_height=1um" "dent1.shoulder_height=1um" " dent1 . shoulder_height = 1 um"; do
+  "$DENTSIM" fit "$W/outer_2dof_12k_1mm_shoulder3" --race outer --set "$set" --json > "$W/sh_given.json" 2>"$W/err" \
+    && [ "$(json_get "$W/sh_given.json" "(j.get('assumed_shoulder_height_m'), j.get('shoulder_height_source'), 'shoulder_height_interval_m' in j)")" = "(1e-06, 'given', False)" ] \
+    && ok "--set '$set': the shoulder assumed (assumed_shoulder_height_m 1e-06, source given)" \
+    || fail "--set '$set': $(cat "$W/err") $(json_get "$W/sh_given.json" "(j.get('assumed_shoulder_height_m'), j.get('shoulder_height_source'))")"
+done
+# the method names the grids searched: the depth's, not the shoulder's given
+json_get "$W/sh_given.json" "j['method']" | grep -q 'at each depth of a grid' \
+  && ok "shoulder given: the method names the depth's grid only" \
+  || fail "shoulder given: method '$(json_get "$W/sh_given.json" "j['method']")'"
+# --set dent.depth fixes the depth: assumed, not estimated
+# in any form the configuration takes (dent1 is the first dent; spaces)
+for set in "dent.depth=5um" "dent1.depth=5um" " dent . depth = 5 um"; do
+  "$DENTSIM" fit "$W/outer_2dof_48k_1mm_depth2" --race outer --set "$set" --json > "$W/assumed.json" 2>"$W/err" \
+    && [ "$(json_get "$W/assumed.json" "(j.get('assumed_depth_m'), j.get('depth_source'))")" = "(5e-06, 'given')" ] \
+    && ok "--set '$set': the depth assumed (assumed_depth_m 5e-06, depth_source given)" \
+    || fail "--set '$set': $(cat "$W/err") $(json_get "$W/assumed.json" "(j.get('assumed_depth_m'), j.get('depth_source'))")"
+done
+json_get "$W/assumed.json" "j['method']" | grep -q 'at each shoulder height of a grid' \
+  && ok "depth given: the method names the shoulder's grid only" \
+  || fail "depth given: method '$(json_get "$W/assumed.json" "j['method']")'"
+finish
