@@ -69,5 +69,18 @@ fuzz: $(DEPS_STAMP)
 bench: build
 	./bench/run.sh
 
+# Regenerate every generated block, table and figure of the documents
+# (docs/model.md's blocks with its tolerance table, docs/study.md, docs/validation.md
+# with its confusion and sizing sections; about an hour on 2 cores).  The CWRU
+# records are the repository's excerpts unless DS_DATA_DIR points at a full
+# copy (DS_DATA_DIR/cwru); the sizing section reads DS_CWRU_DIR (default
+# ../shared/data/cwru) for its CWRU estimates.
+docs: build
+	@./scripts/install-deps.sh --docs
+	/usr/bin/python3 examples/physics_notes.py $(BUILD)/dentsim
+	JOBS=$(JOBS) examples/study.sh $(BUILD)/dentsim
+	examples/cwru/validate.sh $(BUILD)/dentsim
+	/usr/bin/python3 examples/fit_validation.py -j$(JOBS) $(BUILD)/dentsim
+
 clean:
 	rm -rf $(BUILD) build-asan build-fuzz build-tsan build-clang $(DEPS_STAMP)
