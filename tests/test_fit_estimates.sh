@@ -37,26 +37,26 @@ DEPTH_UM=2 sized outer_2dof_48k_1mm_depth2 1 outer 2dof 48 0 off --set dent.dept
 # 12 kHz: 1.164 mm, 1.089-1.237, the truth outside)
 SHOULDER_UM=0 sized outer_2dof_12k_1mm_shoulder0 1 outer 2dof 12 0 off --set dent.shoulder_height=0um
 SHOULDER_UM=3 sized outer_2dof_12k_1mm_shoulder3 1 outer 2dof 12 0 off --set dent.shoulder_height=3um
-# --set dent.shoulder_height fixes it: assumed, not estimated (any form)
-for set in "dent.shoulder_height=1um" "dent1.shoulder_height=1um" " dent1 . shoulder_height = 1 um"; do
-  "$DENTSIM" fit "$W/outer_2dof_12k_1mm_shoulder3" --race outer --set "$set" --json > "$W/sh_given.json" 2>"$W/err" \
-    && [ "$(json_get "$W/sh_given.json" "(j.get('assumed_shoulder_height_m'), j.get('shoulder_height_source'), 'shoulder_height_interval_m' in j)")" = "(1e-06, 'given', False)" ] \
-    && ok "--set '$set': the shoulder assumed (assumed_shoulder_height_m 1e-06, source given)" \
-    || fail "--set '$set': $(cat "$W/err") $(json_get "$W/sh_given.json" "(j.get('assumed_shoulder_height_m'), j.get('shoulder_height_source'))")"
-done
-# the method names the grids searched: the depth's, not the shoulder's given
-json_get "$W/sh_given.json" "j['method']" | grep -q 'at each depth of a grid' \
-  && ok "shoulder given: the method names the depth's grid only" \
-  || fail "shoulder given: method '$(json_get "$W/sh_given.json" "j['method']")'"
-# --set dent.depth fixes the depth: assumed, not estimated
+# given REC KEY VALUE_M GRID SET...: each --set form fixes the dent's KEY
+# (depth or shoulder_height) at VALUE_M: assumed, not estimated (source
+# given, no interval), and the method names only the other grid, GRID
+given() {
+  local rec=$1 key=$2 value=$3 grid=$4; shift 4
+  local got
+  for set in "$@"; do
+    "$DENTSIM" fit "$W/$rec" --race outer --set "$set" --json > "$W/given.json" 2>"$W/err"
+    got=$(json_get "$W/given.json" "(j.get('assumed_${key}_m'), j.get('${key}_source'), '${key}_interval_m' in j)")
+    [ "$got" = "($value, 'given', False)" ] \
+      && ok "--set '$set': the $key assumed (assumed_${key}_m $value, source given)" \
+      || fail "--set '$set': $(cat "$W/err") $got"
+  done
+  json_get "$W/given.json" "j['method']" | grep -q "at each $grid of a grid" \
+    && ok "$key given: the method names the $grid's grid only" \
+    || fail "$key given: method '$(json_get "$W/given.json" "j['method']")'"
+}
 # in any form the configuration takes (dent1 is the first dent; spaces)
-for set in "dent.depth=5um" "dent1.depth=5um" " dent . depth = 5 um"; do
-  "$DENTSIM" fit "$W/outer_2dof_48k_1mm_depth2" --race outer --set "$set" --json > "$W/assumed.json" 2>"$W/err" \
-    && [ "$(json_get "$W/assumed.json" "(j.get('assumed_depth_m'), j.get('depth_source'))")" = "(5e-06, 'given')" ] \
-    && ok "--set '$set': the depth assumed (assumed_depth_m 5e-06, depth_source given)" \
-    || fail "--set '$set': $(cat "$W/err") $(json_get "$W/assumed.json" "(j.get('assumed_depth_m'), j.get('depth_source'))")"
-done
-json_get "$W/assumed.json" "j['method']" | grep -q 'at each shoulder height of a grid' \
-  && ok "depth given: the method names the shoulder's grid only" \
-  || fail "depth given: method '$(json_get "$W/assumed.json" "j['method']")'"
+given outer_2dof_12k_1mm_shoulder3 shoulder_height 1e-06 depth \
+  "dent.shoulder_height=1um" "dent1.shoulder_height=1um" " dent1 . shoulder_height = 1 um"
+given outer_2dof_48k_1mm_depth2 depth 5e-06 "shoulder height" \
+  "dent.depth=5um" "dent1.depth=5um" " dent . depth = 5 um"
 finish
