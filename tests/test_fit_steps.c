@@ -266,6 +266,45 @@ static void noiseless_fractional_lags(void)
     check_int("noiseless records with a non-finite passage or kernel", bad, 0);
 }
 
+/* The slip the lags show (docs/model.md §14.3): passages of period 200
+ * samples, each pulse (sd 2 samples, noise 0.05 on a floor of 1) displaced
+ * by a Gaussian lag of sd 2 samples (slip 1 %, clipped to the window's
+ * +-12), give s = 0.01 to the spread of 200 draws (sd/sqrt(2 x 200), 5 %;
+ * the rounding of the lags to whole samples taken out); pulses at one lag,
+ * s = 0. */
+static double one_percent_lag(size_t k, unsigned long long *rng)
+{
+    (void)k;
+    return fmin(fmax(2.0 * gauss(rng), -11.0), 11.0);
+}
+
+static double zero_lag(size_t k, unsigned long long *rng)
+{
+    (void)k, (void)rng;
+    return 0.0;
+}
+
+static void slip_of_gaussian_lags(void)
+{
+    size_t n = 40000, P = 200;
+    double *e = pulse_train(n, P, 0.05, 3, 1, 2.0, one_percent_lag);
+    fit_passages fp;
+    ds_error err;
+    int st = ds_fit_passages_cut(&fp, e, NULL, n, (double)P, 1.0, 8, &err);
+    check_int("slipping passages cut", st, DS_OK);
+    check_abs("lags of sd 2 samples in 200: slip 1 %", st ? 0.0 : fp.slip, 0.01, 0.0015);
+    if (!st)
+        ds_fit_passages_free(&fp);
+    free(e);
+    e = pulse_train(n, P, 0.05, 3, 1, 2.0, zero_lag);
+    st = ds_fit_passages_cut(&fp, e, NULL, n, (double)P, 1.0, 8, &err);
+    check_int("passages at one lag cut", st, DS_OK);
+    check_abs("passages at one lag: no slip", st ? 1.0 : fp.slip, 0.0, 1e-12);
+    if (!st)
+        ds_fit_passages_free(&fp);
+    free(e);
+}
+
 int main(void)
 {
     band_envelope_of_am_tone();
@@ -276,5 +315,6 @@ int main(void)
     smear_of_gaussian();
     lag_kernel_of_whole_lags();
     noiseless_fractional_lags();
+    slip_of_gaussian_lags();
     return check_summary();
 }

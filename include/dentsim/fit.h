@@ -37,7 +37,7 @@
  * Stage (b), the model fit.  For a trial diameter D the library simulates
  * the same bearing (cfg: geometry, model, load, channel) at the measured
  * period (the shaft speed scaled by T_0/T), the recording's rate, no slip
- * and no noise, one dent of the chosen shape on the chosen race at the
+ * (until the Slip stage below) and no noise, one dent of the chosen shape on the chosen race at the
  * load-zone centre, with a depth H_d (Depth below) and a shoulder height
  * H_s (Shoulder below), the
  * shoulder crest at the same distance outside the rim (s_s - a kept), over
@@ -128,6 +128,26 @@
  * D interval the stage before it gave (the hull).  shoulder_source says
  * where the model's H_s comes from.
  *
+ * Slip.  Slip moves each passage by about s T (docs/model.md §8.3), and
+ * the alignment takes that out of the passage's own events, not out of the
+ * ringing of its neighbours, which lands at another offset in each passage
+ * and averages out of A, while in a model without slip it adds up (a 1 mm
+ * outer-race dent, 2-DOF, 48 kHz, 1 % slip, 20 dB: D 2.2 % long in
+ * [f_s/32, f_s/4]).  The slip is cfg's simulation.slip where > 0, else
+ * the least the bands' lags show, s = sqrt(max(0, V - 1/12)) / P, V the
+ * variance of the passages' posterior modes weighted by g_k (the rounding
+ * to whole lags taken out; noise only widens V, so the least of the bands;
+ * slip_measured).  Where s P >= 1/2 sample, the fit in the band
+ * kept, at the depth and shoulder kept, is repeated (grid, Brent,
+ * bootstrap) with the model at slip s: FIT_SLIP_PASSAGES (32) passages
+ * from a fixed seed (common random numbers: S(D) smooth in D), its
+ * simulation.slip scaled so that its own passages' lags show s by the same
+ * rule, aligned and smeared by the lag kernel as without slip; that fit
+ * is kept where its misfit is less than the earlier one's by more than
+ * the passages' noise N (slip: the model's simulation.slip, else 0; at
+ * 0 dB noise inflates s and a gain within N is no evidence), its interval joined with the earlier one moved by the ratio of
+ * the diameters (the depth's and the shoulder's uncertainty).
+ *
  * Units: SI, lengths in m, times in s, rates in Hz.  Threads: ds_fit_run
  * holds no shared state; calls may run side by side.
  */
@@ -198,6 +218,9 @@ typedef struct ds_fit_result {
     double shoulder_best;        /* H_s of least misfit, m (ESTIMATED and PRIOR only) */
     bool shoulder_lower_bound;   /* higher shoulders look alike: shoulder_interval[0] is a
                                     lower bound, [1] is DS_FIT_SHOULDER_MAX */
+    double slip;                 /* simulation.slip of the model fitted (0: none; header,
+                                    Slip) */
+    double slip_measured;        /* the least slip the bands' lags show (header, Slip) */
     int simulations;             /* model runs made */
     double *averaged;            /* A_j, M values (envelope, x's unit); owned */
     double *model;               /* g B(j - tau; D) + c, M values; owned */

@@ -22,6 +22,8 @@
 #define FIT_MAX_TRIALS 96 /* grid + Brent evaluations kept */
 #define FIT_MIN_PASSAGES 8
 #define FIT_COHERENT 1
+#define FIT_SLIP_MIN_SAMPLES 0.5 /* the slip stage where s P reaches it (dentsim/fit.h, Slip) */
+#define FIT_SLIP_MAX 0.1          /* simulation.slip's largest (the configuration's range) */
 
 /* The bands the fit is tried in, times f_s (dentsim/fit.h). */
 static const double fit_bands[][2] = {{0.03125, 0.25}, {0.125, 0.375}, {0.25, 0.5}, {0.125, 0.5}};
@@ -971,6 +973,57 @@ static int depth_shoulder(ds_fit_result *r, const fit_passages *fp, fit_draws *d
     return st;
 }
 
+/* The slip stage (dentsim/fit.h, Slip): r's fit in its band, depth and
+ * shoulder repeated with the model at slip s (fm->slip), kept where its
+ * misfit is less than r's by more than the passages' noise N (its
+ * resamples' spread: a smaller gain, within the noise, is no evidence
+ * for the slip estimated, which noise inflates); the interval is the slip fit's, joined with r's
+ * (the uncertainty of the depth and the shoulder stages) moved by the
+ * ratio of the diameters. */
+static int slip_stage(ds_fit_result *r, const fit_passages *fp, fit_model *fm, double s,
+                      const ds_fit_options *opt, ds_error *err)
+{
+    ds_fit_result c = *r;
+    c.model = NULL; /* c borrows r->averaged */
+    fit_draws d = {0};
+    fm->depth = r->depth; /* the model r was fitted with */
+    if (!strcmp(opt->shape, "dent"))
+        fm->shoulder = r->shoulder_height;
+    /* the model's simulation.slip set so that its passages' lags show s,
+     * as the recording's do: its few draws' spread differs from the
+     * parameter's (FIT_SLIP_PASSAGES: by about 1/sqrt(2 x 32), 12 %), and
+     * the estimate's own bias cancels; the offsets scale with the
+     * parameter at a fixed seed, so one run sets it */
+    double *b = malloc(r->m * sizeof *b);
+    int st = b ? DS_OK : ds_error_set(err, DS_ERR_NOMEM, "fit: out of memory");
+    fm->slip = s;
+    if (!st)
+        st = ds_fit_model_passage(fm, r->diameter, b, err);
+    free(b);
+    if (!st && fm->shown_slip > 0.0)
+        fm->slip = fmin(s * s / fm->shown_slip, FIT_SLIP_MAX);
+    if (!st)
+        st = model_stage(&c, fp, fm, opt, &d, err);
+    double fm_slip = fm->slip;
+    fm->slip = 0.0;
+    if (!st && c.misfit < r->misfit - d.noise) {
+        double k = c.diameter / r->diameter;
+        c.diameter_interval[0] = fmin(c.diameter_interval[0], k * r->diameter_interval[0]);
+        c.diameter_interval[1] = fmax(c.diameter_interval[1], k * r->diameter_interval[1]);
+        free(r->model);
+        r->model = c.model;
+        r->diameter = c.diameter;
+        r->diameter_interval[0] = c.diameter_interval[0];
+        r->diameter_interval[1] = c.diameter_interval[1];
+        r->misfit = c.misfit;
+        r->slip = fm_slip;
+    } else {
+        free(c.model);
+    }
+    draws_free(&d);
+    return st;
+}
+
 /* Relative width of r's interval, the choice among bands. */
 static double rel_width(const ds_fit_result *r)
 {
@@ -1021,6 +1074,7 @@ int ds_fit_run(ds_fit_result *r, const double *x, size_t n, double fs, const ds_
     ds_fit_result best = {0};
     fit_passages best_fp = {0}; /* the kept band's passages and draws, for the depth */
     fit_draws best_dr = {0};
+    double lag_slip = INFINITY; /* the least any band's lags show (dentsim/fit.h, Slip) */
     for (size_t b = 0; !st && b < nb; b++) {
         ds_fit_result c = *r;
         c.band_hz[0] = nb == 1 ? band[0] : fit_bands[b][0] * fs;
@@ -1028,6 +1082,8 @@ int ds_fit_run(ds_fit_result *r, const double *x, size_t n, double fs, const ds_
         fit_draws dr = {0};
         fit_passages fp = {0};
         st = fit_in_band(&c, &fp, x, n, P, &fm, cfg, opt, &dr, err);
+        if (!st)
+            lag_slip = fmin(lag_slip, fp.slip);
         if (!st && (!best.averaged || rel_width(&c) < rel_width(&best))) {
             ds_fit_result_free(&best);
             ds_fit_passages_free(&best_fp);
@@ -1056,6 +1112,11 @@ int ds_fit_run(ds_fit_result *r, const double *x, size_t n, double fs, const ds_
         if (resolved)
             st = depth_shoulder(&best, &best_fp, &best_dr, &fm, cfg, opt, shoulder, err);
     }
+    /* slip: cfg's where given (> 0), else the lags' (dentsim/fit.h, Slip) */
+    double slip = cfg->simulation.slip > 0.0 ? cfg->simulation.slip : lag_slip;
+    best.slip_measured = lag_slip;
+    if (!st && slip * P >= FIT_SLIP_MIN_SAMPLES)
+        st = slip_stage(&best, &best_fp, &fm, slip, opt, err);
     ds_fit_passages_free(&best_fp);
     draws_free(&best_dr);
     int runs = fm.runs;

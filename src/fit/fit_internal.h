@@ -24,6 +24,7 @@ typedef struct fit_passages {
     size_t m;      /* samples a passage */
     double *kernel; /* the lag kernel K(d), d = -kw..kw (index d + kw), sum 1; owned */
     long kw;        /* its half-width, samples: 2 w, w the lags' half-range */
+    double slip;    /* the slip the lags show, fraction of P (docs/model.md §14.3), >= 0 */
 } fit_passages;
 
 /* The period (samples) in [0.98 p0, 1.02 p0] whose fold of env[n] has the
@@ -89,10 +90,16 @@ double ds_fit_misfit(const double *a, const double *b, size_t m, long s0, long w
                      ds_fit_match *fit);
 
 #define FIT_MODEL_STORE 256 /* model runs kept for the other bands and depths */
+/* The model with slip (docs/model.md §14.3): its draws' seed, fixed (common
+ * random numbers: every trial D and every call sees the same offsets, so
+ * S(D) stays smooth in D), and the passages it averages (outer race; the
+ * inner race: whole shaft revolutions holding at least as many). */
+#define FIT_SLIP_SEED 2UL
+#define FIT_SLIP_PASSAGES 32
 
 /* The model passage B(D) (dentsim/fit.h) into b[m], with dents fm->depth
- * deep and shoulders fm->shoulder high.  The model's runs are kept by
- * diameter, depth and shoulder height (up to
+ * deep and shoulders fm->shoulder high, at slip fm->slip.  The model's runs
+ * are kept by diameter, depth, shoulder height and slip (up to
  * FIT_MODEL_STORE), so a trial made in another band is not simulated
  * again; band and depth may change between calls. */
 typedef struct fit_model {
@@ -109,12 +116,15 @@ typedef struct fit_model {
     long kw;                   /* its half-width, samples */
     double depth;              /* H_d of the trial dents, m (cfg's first dent's at init) */
     double shoulder;           /* their H_s, m (likewise) */
+    double slip;               /* the model's simulation.slip (0 at init: none) */
+    double shown_slip;         /* out: the slip the last model passage's lags show */
     ds_envelope_cache *cache;  /* owned */
     int runs;                  /* simulations made */
     int n_sig;                 /* runs kept */
     double sig_d[FIT_MODEL_STORE]; /* their diameters, m */
     double sig_h[FIT_MODEL_STORE]; /* depths, m */
-    double sig_s[FIT_MODEL_STORE]; /* and shoulder heights, m */
+    double sig_s[FIT_MODEL_STORE]; /* shoulder heights, m */
+    double sig_p[FIT_MODEL_STORE]; /* and slips */
     ds_vec sig[FIT_MODEL_STORE];   /* their channel, owned */
 } fit_model;
 

@@ -81,15 +81,23 @@ static void trial_config(const fit_model *fm, double D, ds_config *c)
     d->shoulder_location = 0.5 * D + (gap > 0.0 ? gap : 0.0);
     c->operation.speed = fm->speed;
     c->operation.cage_angle = 0.0;
-    c->simulation.slip = 0.0;
+    /* slip as the recording's (§14.3), drawn from a fixed seed */
+    c->simulation.slip = fm->slip;
+    c->simulation.seed = FIT_SLIP_SEED;
     c->simulation.noise_snr = DS_NOISE_OFF;
     c->simulation.sample_rate = fm->fs;
     double T = fm->P / fm->fs;
     /* outer race: every passage alike; inner race: one revolution of the
      * dent through the load zone; plus two passages at each end for the
-     * band filter's wrap-around and the alignment's lags */
+     * band filter's wrap-around and the alignment's lags.  With slip,
+     * FIT_SLIP_PASSAGES (inner race: the whole revolutions holding as many),
+     * so that the neighbours' ringing averages as it does in the recording */
     double rev = 2.0 * M_PI / fm->speed;
-    double passages = fm->opt->race == DS_RACE_OUTER ? 6.0 : ceil(rev / T) + 4.0;
+    double passages;
+    if (fm->opt->race == DS_RACE_OUTER)
+        passages = (fm->slip > 0.0 ? FIT_SLIP_PASSAGES : 2.0) + 4.0;
+    else
+        passages = ceil((fm->slip > 0.0 ? ceil(FIT_SLIP_PASSAGES * T / rev) : 1.0) * rev / T) + 4.0;
     c->simulation.duration = passages * T;
     c->output.plots = false;
     c->output.mat = false;
@@ -102,7 +110,8 @@ static int model_signal(fit_model *fm, double D, const ds_vec **out, ds_vec *own
                         ds_error *err)
 {
     for (int i = 0; i < fm->n_sig; i++)
-        if (fm->sig_d[i] == D && fm->sig_h[i] == fm->depth && fm->sig_s[i] == fm->shoulder) {
+        if (fm->sig_d[i] == D && fm->sig_h[i] == fm->depth && fm->sig_s[i] == fm->shoulder &&
+            fm->sig_p[i] == fm->slip) {
             *out = &fm->sig[i];
             return DS_OK;
         }
@@ -131,6 +140,7 @@ static int model_signal(fit_model *fm, double D, const ds_vec **out, ds_vec *own
         fm->sig_d[i] = D;
         fm->sig_h[i] = fm->depth;
         fm->sig_s[i] = fm->shoulder;
+        fm->sig_p[i] = fm->slip;
         fm->sig[i] = cap.v;
         *out = &fm->sig[i];
     } else {
@@ -160,6 +170,8 @@ int ds_fit_model_passage(fit_model *fm, double D, double *b, ds_error *err)
                                  fm->P, ds_fit_noise_kappa(fm->fs, fm->band), 1, err);
     else if (!st)
         st = ds_error_set(err, DS_ERR_NUMERIC, "fit: the model run is too short");
+    if (!st)
+        fm->shown_slip = fp.slip;
     if (!st && fp.m != fm->m)
         st = ds_error_set(err, DS_ERR_NUMERIC, "fit: model passage of %zu samples, not %zu",
                           fp.m, fm->m);

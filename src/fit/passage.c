@@ -235,13 +235,41 @@ static void lag_kernel(const lag_em *e, double *K)
         K[i] = total > 0.0 ? K[i] / total : (i == e->nl - 1);
 }
 
+/* The slip the lags show (docs/model.md §14.3): s = sqrt(max(0, V - 1/12))
+ * / P, V the variance of the passages' posterior modes weighted by g_k as
+ * in lag_kernel (a passage's offset from k P is about s P samples for slip
+ * s, §8.3: the ball's angular offset over the ball spacing), less the
+ * variance 1/12 that rounding a continuous offset to whole lags adds.
+ * Measured (1 mm, outer race, 2-DOF, 48 kHz, 2 s, true s = 1 %): 1.11 %
+ * without noise, 1.12 % at 20 dB, 1.04 % at 0 dB (the EM prior keeps the
+ * weak passages' modes from scattering); 0 without slip.  0 when no
+ * passage has an amplitude. */
+static double lag_slip(const lag_em *e, double P)
+{
+    double sw = 0.0, s1 = 0.0, s2 = 0.0;
+    for (size_t k = 0; k < e->np; k++) {
+        const double *r = e->r + k * e->nl, *L = e->L + k * e->nl;
+        size_t mode = 0;
+        for (size_t li = 1; li < e->nl; li++)
+            if (r[li] > r[mode])
+                mode = li;
+        double g = isfinite(L[mode]) && L[mode] > 0.0 ? sqrt(L[mode]) : 0.0;
+        sw += g, s1 += g * (double)mode, s2 += g * (double)mode * (double)mode;
+    }
+    if (!(sw > 0.0))
+        return 0.0;
+    double var = s2 / sw - (s1 / sw) * (s1 / sw);
+    return sqrt(fmax(0.0, var - 1.0 / 12.0)) / P;
+}
+
 #define FIT_EM_ROUNDS 8 /* EM rounds: pi and the weights settle in 3-5 */
 
 static void mean_rows(const double *rows, size_t m, const size_t *pick, size_t count, double *out);
 
-/* Align fp's rows (cut at start[], lags within +-w) by FIT_EM_ROUNDS of EM. */
+/* Align fp's rows (cut at start[], lags within +-w) by FIT_EM_ROUNDS of EM;
+ * the lag kernel and the slip (P the period, samples) from the posteriors. */
 static int align(fit_passages *fp, const double *env, const double *wave, size_t n,
-                 const long *start, long w, double kappa)
+                 const long *start, long w, double kappa, double P)
 {
     lag_em e = {fp->m, fp->n_pass, (size_t)(2 * w + 1), w, kappa, NULL, NULL, NULL, NULL, NULL};
     e.pi = malloc(e.nl * sizeof *e.pi);
@@ -261,6 +289,8 @@ static int align(fit_passages *fp, const double *env, const double *wave, size_t
         lag_rows(&e, fp->w, wave, start);
     if (!st)
         lag_kernel(&e, fp->kernel);
+    if (!st)
+        fp->slip = lag_slip(&e, P);
     free(e.pi), free(e.L), free(e.r), free(e.mean), free(e.t);
     return st;
 }
@@ -298,7 +328,7 @@ int ds_fit_passages_cut(fit_passages *fp, const double *env, const double *wave,
         start[k] = (long)floor((double)(first + k) * P);
         memcpy(fp->p + k * m, env + start[k], m * sizeof *env);
     }
-    int st = align(fp, env, wave, n, start, w, kappa);
+    int st = align(fp, env, wave, n, start, w, kappa, P);
     free(start);
     if (st) {
         ds_fit_passages_free(fp);
