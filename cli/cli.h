@@ -72,11 +72,16 @@ int cli_load_config(ds_config *cfg, const cli_opts *o);
  * sections of `file`'s summary.json when `file` is a run directory, and
  * its output.channel (or `column`, the --var/--channel the recording is
  * read with, when not NULL), then o's --set overrides, validated
- * (cli/fit_config.c); *depth_given and *shoulder_given say whether --set
- * gave the first dent's depth and shoulder height.  0 or the exit status,
- * the reason printed. */
+ * (cli/fit_config.c); *given says which of the values the fit would
+ * otherwise estimate --set gave.  0 or the exit status, the reason
+ * printed. */
+typedef struct cli_fit_given {
+    bool depth;    /* the first dent's depth */
+    bool shoulder; /* its shoulder height */
+    bool slip;     /* simulation.slip */
+} cli_fit_given;
 int cli_fit_config(ds_config *cfg, const cli_opts *o, const char *file, const char *column,
-                   bool *depth_given, bool *shoulder_given);
+                   cli_fit_given *given);
 
 /* Print "dentsim CMD: message" to stderr; returns the exit status. */
 int cli_fail(const char *cmd, const ds_error *err);

@@ -38,13 +38,17 @@ static void help(FILE *out)
             "  intervals are reported, and the model at the least misfit's values, or at\n"
             "  the assumed dent.depth and dent.shoulder_height where the data cannot\n"
             "  tell them from those;\n"
+            "  where the passages' lags show slip (half a sample or more), the fit is\n"
+            "  made again with that slip in the model, and kept where it fits better\n"
+            "  by more than the passages' noise;\n"
             "  the interval is a bootstrap over the passages (2.5 and 97.5 %%), scaled\n"
             "  up where the fit's residual exceeds what the passages' noise explains.\n"
             "The model takes the bearing, model.type, load and output.channel of --set,\n"
             "over those of a run directory's summary.json (default: the 6205, 2-DOF),\n"
             "and the shoulder's crest at --set's dent.shoulder_location - dent.diameter/2\n"
             "outside the rim.  --set dent.depth=H fixes the depth at H instead of\n"
-            "estimating it, --set dent.shoulder_height=H the shoulder height.\n\n"
+            "estimating it, --set dent.shoulder_height=H the shoulder height,\n"
+            "--set simulation.slip=S the model's slip (0: none).\n\n"
             "FILE is read as by dentsim analyze (a run directory, a .mat file with CWRU\n"
             "names recognised, or a CSV file with a header row).\n\n"
             "  --race R       outer or inner (default: the race analyze diagnoses)\n"
@@ -66,8 +70,7 @@ typedef struct fit_args {
     int race;        /* -1: from the diagnosis */
     const char *shape;
     double band[2];  /* Hz, 0 0: kurtogram */
-    bool depth_given; /* --set gave dent.depth: assumed, not estimated */
-    bool shoulder_given; /* --set gave dent.shoulder_height: likewise */
+    cli_fit_given given; /* what --set gave: assumed, not estimated */
 } fit_args;
 
 static int usage_error(const char *msg, const char *arg)
@@ -166,7 +169,7 @@ typedef struct grid_view {
     const char *what;  /* "every WHAT from ... fits alike" */
     double min, max;   /* the grid's ends, m */
     const char *key;   /* the JSON keys' stem and the dent.* key of --set */
-    ds_fit_depth_source source;
+    ds_fit_source source;
     double value, best; /* the model's and the least misfit's, m */
     const double *interval; /* m */
     bool lower_bound;
@@ -192,29 +195,29 @@ static void grid_text(const grid_view *v, double samples, const char *shape)
 {
     double um = v->value * 1e6;
     switch (v->source) {
-    case DS_FIT_DEPTH_ESTIMATED:
-    case DS_FIT_DEPTH_PRIOR:
+    case DS_FIT_SOURCE_ESTIMATED:
+    case DS_FIT_SOURCE_PRIOR:
         if (v->lower_bound)
             printf("      %s at least %.2f um%s (%s)", v->noun, v->interval[0] * 1e6, v->high,
                    v->alike);
         else
             printf("      %s %.2f-%.2f um%s", v->noun, v->interval[0] * 1e6,
                    v->interval[1] * 1e6, v->high);
-        if (v->source == DS_FIT_DEPTH_ESTIMATED)
+        if (v->source == DS_FIT_SOURCE_ESTIMATED)
             printf(", estimated: the model at %.2f um, the least misfit\n", um);
         else
             printf(": the model at the assumed %.2f um, which the data cannot tell from the "
                    "least misfit's %.2f um\n", um, v->best * 1e6);
         break;
-    case DS_FIT_DEPTH_FEW_SAMPLES:
+    case DS_FIT_SOURCE_FEW_SAMPLES:
         printf("      %s %.2f um%s, assumed: the passage spans %.1f samples, too few%s (4 or "
                "more)\n", v->noun, um, v->high, samples, v->few);
         break;
-    case DS_FIT_DEPTH_UNDETERMINED:
+    case DS_FIT_SOURCE_UNDETERMINED:
         printf("      %s %.2f um%s, assumed: every %s from %g to %g um fits alike\n", v->noun, um,
                v->high, v->what, v->min * 1e6, v->max * 1e6);
         break;
-    case DS_FIT_SHOULDER_NONE:
+    case DS_FIT_SOURCE_NO_SHOULDER:
         printf("      no %s: the %s shape has none\n", v->noun, shape ? shape : "dent");
         break;
     default:
@@ -234,7 +237,7 @@ static void grid_json(cJSON *j, const grid_view *v)
     cJSON_AddNumberToObject(j, key, v->value);
     snprintf(key, sizeof key, "%s_source", v->key);
     cJSON_AddStringToObject(j, key, source[v->source]);
-    if (v->source == DS_FIT_DEPTH_ESTIMATED || v->source == DS_FIT_DEPTH_PRIOR) {
+    if (v->source == DS_FIT_SOURCE_ESTIMATED || v->source == DS_FIT_SOURCE_PRIOR) {
         snprintf(key, sizeof key, "%s_interval_m", v->key);
         cJSON_AddItemToObject(j, key, cJSON_CreateDoubleArray(v->interval, 2));
         snprintf(key, sizeof key, "%s_is_lower_bound", v->key);
@@ -245,6 +248,12 @@ static void grid_json(cJSON *j, const grid_view *v)
         snprintf(key, sizeof key, "assumed_%s_m", v->key);
         cJSON_AddNumberToObject(j, key, v->value);
     }
+}
+
+/* Where the model's slip comes from (dentsim/fit.h, Slip). */
+static const char *slip_source(const ds_fit_result *r)
+{
+    return r->slip_given ? "given" : r->slip > 0.0 ? "estimated" : "none";
 }
 
 static void print_text(const fit_args *a, const ds_config *cfg, const ds_fit_result *r)
@@ -266,6 +275,15 @@ static void print_text(const fit_args *a, const ds_config *cfg, const ds_fit_res
     grid_view dv = depth_view(r), sv = shoulder_view(r);
     grid_text(&dv, r->depth_samples, a->shape);
     grid_text(&sv, r->depth_samples, a->shape);
+    if (r->slip_given)
+        printf("      slip %.2f %% in the model, given (--set simulation.slip); the lags show "
+               "%.2f %%\n", r->slip * 100.0, r->slip_measured * 100.0);
+    else if (r->slip > 0.0)
+        printf("      slip %.2f %% in the model: the passages' lags show %.2f %%\n",
+               r->slip * 100.0, r->slip_measured * 100.0);
+    else
+        printf("      no slip in the model: the passages' lags show %.2f %% (under half a "
+               "sample, or its fit no better within the noise)\n", r->slip_measured * 100.0);
 }
 
 static char *result_json(const fit_args *a, const ds_config *cfg, const ds_fit_result *r)
@@ -278,19 +296,20 @@ static char *result_json(const fit_args *a, const ds_config *cfg, const ds_fit_r
     cJSON_AddStringToObject(j, "shape", a->shape ? a->shape : "dent");
     /* the grids the fit searched: a value given (or a shape without
      * shoulder) is not searched */
-    bool dgrid = r->depth_source != DS_FIT_DEPTH_GIVEN;
-    bool sgrid = r->shoulder_source != DS_FIT_DEPTH_GIVEN &&
-                 r->shoulder_source != DS_FIT_SHOULDER_NONE;
+    bool dgrid = r->depth_source != DS_FIT_SOURCE_GIVEN;
+    bool sgrid = r->shoulder_source != DS_FIT_SOURCE_GIVEN &&
+                 r->shoulder_source != DS_FIT_SOURCE_NO_SHOULDER;
     char method[256];
     snprintf(method, sizeof method,
-             "model fit (GSL Brent over the diameter, seeded by the entry-exit separation%s%s%s); "
+             "model fit (GSL Brent over the diameter, seeded by the entry-exit separation%s%s%s%s); "
              "interval: bootstrap over passages",
              dgrid || sgrid ? ", at each " : "",
              dgrid && sgrid ? "depth and shoulder height"
              : dgrid        ? "depth"
              : sgrid        ? "shoulder height"
                             : "",
-             dgrid || sgrid ? " of a grid where the passage resolves them" : "");
+             dgrid || sgrid ? " of a grid where the passage resolves them" : "",
+             r->slip > 0.0 ? ", with slip in the model" : "");
     cJSON_AddStringToObject(j, "method", method);
     cJSON_AddNumberToObject(j, "diameter_m", r->diameter);
     double iv[2] = {r->diameter_interval[0], r->diameter_interval[1]};
@@ -306,6 +325,9 @@ static char *result_json(const fit_args *a, const ds_config *cfg, const ds_fit_r
     cJSON_AddNumberToObject(j, "sample_rate_hz", r->fs);
     cJSON_AddNumberToObject(j, "misfit", r->misfit);
     cJSON_AddNumberToObject(j, "simulations", r->simulations);
+    cJSON_AddNumberToObject(j, "slip", r->slip);
+    cJSON_AddStringToObject(j, "slip_source", slip_source(r));
+    cJSON_AddNumberToObject(j, "slip_measured", r->slip_measured);
     cJSON_AddStringToObject(j, "model", cfg->model.type);
     cJSON_AddStringToObject(j, "channel", ds_channel_name((int)cfg->output.channel));
     grid_view dv = depth_view(r), sv = shoulder_view(r);
@@ -328,8 +350,9 @@ static int fit_record(const fit_args *a, ds_config *cfg, const ds_recording *rec
     ds_fit_options_default(&fo);
     if (a->shape)
         fo.shape = a->shape;
-    fo.estimate_depth = !a->depth_given;
-    fo.estimate_shoulder = !a->shoulder_given;
+    fo.estimate_depth = !a->given.depth;
+    fo.estimate_shoulder = !a->given.shoulder;
+    fo.slip = a->given.slip ? cfg->simulation.slip : -1.0;
     int rc = analyse(&fo, a, rec, cfg);
     if (rc)
         return rc;
@@ -368,7 +391,7 @@ static int run(int argc, char **argv)
     }
     ds_config cfg;
     int rc = cli_fit_config(&cfg, &a.o, a.file, a.rec.var ? a.rec.var : a.rec.channel,
-                            &a.depth_given, &a.shoulder_given);
+                            &a.given);
     if (rc)
         return rc;
     ds_error err;

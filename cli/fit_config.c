@@ -39,7 +39,7 @@ static int set_channel(ds_config *cfg, const char *text, const char *column, ds_
 }
 
 int cli_fit_config(ds_config *cfg, const cli_opts *o, const char *file, const char *column,
-                   bool *depth_given, bool *shoulder_given)
+                   cli_fit_given *given)
 {
     static const char *const sections[] = {"bearing", "model", "operation"};
     ds_error err;
@@ -56,21 +56,22 @@ int cli_fit_config(ds_config *cfg, const cli_opts *o, const char *file, const ch
             st = set_channel(cfg, text, column, &err);
         free(text);
     }
-    /* whether --set gives the first dent's depth and shoulder height, in
-     * any form the configuration accepts (dent.depth, dent1.depth, spaces):
-     * each is NaN until a --set writes it */
-    double depth = st ? 0.0 : cfg->dents[0].depth;
-    double shoulder = st ? 0.0 : cfg->dents[0].shoulder_height;
-    if (!st)
-        cfg->dents[0].depth = cfg->dents[0].shoulder_height = NAN;
+    /* whether --set gives the first dent's depth and shoulder height and
+     * the slip, in any form the configuration accepts (dent.depth,
+     * dent1.depth, spaces): each is NaN until a --set writes it */
+    double *slot[] = {&cfg->dents[0].depth, &cfg->dents[0].shoulder_height,
+                      &cfg->simulation.slip};
+    bool *out[] = {&given->depth, &given->shoulder, &given->slip};
+    double keep[3];
+    for (int k = 0; k < 3; k++)
+        keep[k] = *slot[k], *slot[k] = NAN;
     for (int i = 0; !st && i < o->n_sets; i++)
         st = ds_config_set(cfg, o->sets[i], &err);
-    *depth_given = !st && !isnan(cfg->dents[0].depth);
-    *shoulder_given = !st && !isnan(cfg->dents[0].shoulder_height);
-    if (!st && !*depth_given)
-        cfg->dents[0].depth = depth;
-    if (!st && !*shoulder_given)
-        cfg->dents[0].shoulder_height = shoulder;
+    for (int k = 0; k < 3; k++) {
+        *out[k] = !st && !isnan(*slot[k]);
+        if (!*out[k])
+            *slot[k] = keep[k];
+    }
     if (!st)
         st = ds_config_validate(cfg, &err);
     if (st) {

@@ -3,7 +3,8 @@
 # runs their fits side by side).  Source it after lib.sh with $W set.
 
 # sized NAME D_MM RACE MODEL KHZ SLIP SNR [RUN ARGS...]: simulate 1 s, fit, check
-# the diameter within 10 % and, unless INTERVAL=no, the interval holding it
+# the diameter within TOL (default 0.10, 10 %) and, unless INTERVAL=no, the
+# interval holding it
 sized() {
   local name=$1 d=$2 race=$3 model=$4 khz=$5 slip=$6 snr=$7; shift 7
   local loc
@@ -21,8 +22,9 @@ sized() {
   got=$(json_get "$W/$name.json" "j['diameter_m']")
   lo=$(json_get "$W/$name.json" "j['diameter_interval_m'][0]")
   hi=$(json_get "$W/$name.json" "j['diameter_interval_m'][1]")
-  close "$got" "${d}e-3" 0.10 && ok "$name: diameter $got m within 10 % of ${d} mm" \
-    || fail "$name: diameter $got m, want ${d} mm within 10 %"
+  local tol=${TOL:-0.10}
+  close "$got" "${d}e-3" "$tol" && ok "$name: diameter $got m within $tol of ${d} mm" \
+    || fail "$name: diameter $got m, want ${d} mm within $tol"
   [ "$INTERVAL" = no ] && return
   "$PYTHON" -c "import sys; lo,hi,t=map(float,sys.argv[1:]); sys.exit(0 if lo<=t<=hi else 1)" \
     "$lo" "$hi" "${d}e-3" && ok "$name: interval [$lo, $hi] m holds ${d} mm" \

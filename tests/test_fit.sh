@@ -11,12 +11,21 @@ trap 'rm -rf "$W"' EXIT
 . "$DS_SOURCE_DIR/tests/lib_fit.sh"
 
 FITARGS= INTERVAL=yes
-# with 1 % slip at 48 kHz the diameter comes out 2 % long (1.021 mm) beyond
-# the bootstrap's percentiles (the slip's ringing from the neighbouring
-# passages, which the model without slip does not average away); the
-# interval is scaled by sqrt(S / noise) where the residual exceeds the
-# passages' noise (docs/model.md §14.4): 1.000-1.042 mm, the check restored
-sized outer_2dof_48k_1mm_slip_20dB 1 outer 2dof 48 0.01 20dB
+# with 1 % slip at 48 kHz the diameter came out 2 % long (1.021 mm) while
+# the model had no slip: the ringing from the neighbouring passages, which
+# slip moves from passage to passage, averages out of the recording's
+# passages and not out of such a model.  With the slip the lags show in the
+# model (docs/model.md §14.3, Slip) it is within 1.5 % (0.9935 mm), and
+# nearer the truth than the fit with the slip given as none
+TOL=0.015 sized outer_2dof_48k_1mm_slip_20dB 1 outer 2dof 48 0.01 20dB
+"$DENTSIM" fit "$W/outer_2dof_48k_1mm_slip_20dB" --race outer --set simulation.slip=0 --json \
+  > "$W/noslip.json" 2>"$W/err" || fail "--set simulation.slip=0: $(cat "$W/err")"
+json_get "$W/outer_2dof_48k_1mm_slip_20dB.json" "1 if j['slip_source'] == 'estimated' and 0.005 < j['slip_measured'] < 0.015 and j['slip'] > 0 and 'with slip in the model' in j['method'] else 0" \
+  | grep -qx 1 && ok "slip estimated: the lags show $(json_get "$W/outer_2dof_48k_1mm_slip_20dB.json" "j['slip_measured']") (simulated 0.01), the model fitted with slip" \
+  || fail "slip: $(json_get "$W/outer_2dof_48k_1mm_slip_20dB.json" "(j.get('slip'), j.get('slip_source'), j.get('slip_measured'))")"
+json_get "$W/noslip.json" "1 if j['slip_source'] == 'given' and j['slip'] == 0 and abs(j['diameter_m'] / 1e-3 - 1) > abs($(json_get "$W/outer_2dof_48k_1mm_slip_20dB.json" "j['diameter_m']") / 1e-3 - 1) else 0" \
+  | grep -qx 1 && ok "--set simulation.slip=0: the model without slip, $(json_get "$W/noslip.json" "j['diameter_m']") m, farther from 1 mm" \
+  || fail "--set simulation.slip=0: $(json_get "$W/noslip.json" "(j.get('slip'), j.get('slip_source'), j.get('diameter_m'))")"
 sized inner_5dof_12k_2mm 2 inner 5dof 12 0 off
 sized outer_2dof_48k_0.2mm 0.2 outer 2dof 48 0 off
 # a passage of 1.4 samples does not resolve the depth (a wider, shallower

@@ -103,7 +103,7 @@
  * depths reach DS_FIT_DEPTH_MAX the dent is deeper than the ball reaches
  * (deeper looks alike): the interval's low end is a lower bound; where the
  * interval is the whole grid the depth is not determined (cfg's assumed).
- * depth_source says which (ds_fit_depth_source).
+ * depth_source says which (ds_fit_source).
  *
  * Shoulder.  The shoulder height H_s (m; the raised rim z_s = H_s
  * exp(-||s| - s_s| / l_s), s_s and l_s cfg's, the crest kept s_s - a
@@ -114,7 +114,7 @@
  * the H_s kept, H_s again where the depth moved — and the order of least
  * misfit kept; unless
  * opt->estimate_shoulder is false (cfg's assumed), the shape is not "dent"
- * (no shoulder: DS_FIT_SHOULDER_NONE) or the passage spans fewer than 4
+ * (no shoulder: DS_FIT_SOURCE_NO_SHOULDER) or the passage spans fewer than 4
  * samples: the grid is 0 (no shoulder) and DS_FIT_SHOULDER_MIN doubling to
  * DS_FIT_SHOULDER_MAX (0, 0.25 .. 8 um), the vertex taken in u =
  * asinh(H_s / 0.125 um) (linear through 0, logarithmic above: ln 2 a
@@ -133,20 +133,22 @@
  * ringing of its neighbours, which lands at another offset in each passage
  * and averages out of A, while in a model without slip it adds up (a 1 mm
  * outer-race dent, 2-DOF, 48 kHz, 1 % slip, 20 dB: D 2.2 % long in
- * [f_s/32, f_s/4]).  The slip is cfg's simulation.slip where > 0, else
- * the least the bands' lags show, s = sqrt(max(0, V - 1/12)) / P, V the
- * variance of the passages' posterior modes weighted by g_k (the rounding
- * to whole lags taken out; noise only widens V, so the least of the bands;
- * slip_measured).  Where s P >= 1/2 sample, the fit in the band
+ * [f_s/32, f_s/4]).  The slip s is opt->slip where given (>= 0; 0: none),
+ * else the least the bands' lags show, s = sqrt(max(0, V - 1/12)) / P, V
+ * the variance of the passages' posterior modes weighted by g_k (the
+ * rounding to whole lags taken out; noise only widens V, so the least of
+ * the bands; slip_measured).  Where s P >= 1/2 sample, the fit in the band
  * kept, at the depth and shoulder kept, is repeated (grid, Brent,
  * bootstrap) with the model at slip s: FIT_SLIP_PASSAGES (32) passages
  * from a fixed seed (common random numbers: S(D) smooth in D), its
  * simulation.slip scaled so that its own passages' lags show s by the same
- * rule, aligned and smeared by the lag kernel as without slip; that fit
- * is kept where its misfit is less than the earlier one's by more than
- * the passages' noise N (slip: the model's simulation.slip, else 0; at
- * 0 dB noise inflates s and a gain within N is no evidence), its interval joined with the earlier one moved by the ratio of
- * the diameters (the depth's and the shoulder's uncertainty).
+ * rule, aligned and smeared by the lag kernel as without slip.  That fit
+ * is kept where s is given, or where its misfit is less than the earlier
+ * one's by more than the passages' noise N (at 0 dB noise inflates the
+ * lags' s, and a gain within N is no evidence); slip is then the model's
+ * simulation.slip, else 0.  Its interval is joined with the earlier one
+ * moved by the ratio of the diameters (the depth's and the shoulder's
+ * uncertainty).
  *
  * Units: SI, lengths in m, times in s, rates in Hz.  Threads: ds_fit_run
  * holds no shared state; calls may run side by side.
@@ -171,14 +173,14 @@ extern "C" {
 
 /* Where the model's depth (or shoulder height) comes from (header, Depth,
  * Shoulder). */
-typedef enum ds_fit_depth_source {
-    DS_FIT_DEPTH_GIVEN,        /* opt->estimate_depth (_shoulder) false: cfg's */
-    DS_FIT_DEPTH_ESTIMATED,    /* the least misfit's */
-    DS_FIT_DEPTH_PRIOR,        /* cfg's, kept: inside the estimated interval */
-    DS_FIT_DEPTH_FEW_SAMPLES,  /* cfg's: the passage spans under 4 samples */
-    DS_FIT_DEPTH_UNDETERMINED, /* cfg's: every value of the grid fits alike */
-    DS_FIT_SHOULDER_NONE       /* shoulder only: the shape has none (rectangular) */
-} ds_fit_depth_source;
+typedef enum ds_fit_source {
+    DS_FIT_SOURCE_GIVEN,        /* opt->estimate_depth (_shoulder) false: cfg's */
+    DS_FIT_SOURCE_ESTIMATED,    /* the least misfit's */
+    DS_FIT_SOURCE_PRIOR,        /* cfg's, kept: inside the estimated interval */
+    DS_FIT_SOURCE_FEW_SAMPLES,  /* cfg's: the passage spans under 4 samples */
+    DS_FIT_SOURCE_UNDETERMINED, /* cfg's: every value of the grid fits alike */
+    DS_FIT_SOURCE_NO_SHOULDER   /* shoulder only: the shape has none (rectangular) */
+} ds_fit_source;
 
 typedef struct ds_fit_options {
     ds_race race;          /* race the defect is on */
@@ -189,6 +191,8 @@ typedef struct ds_fit_options {
     unsigned long seed;    /* of the bootstrap's draws */
     bool estimate_depth;   /* fit H_d too (header, Depth); false: cfg's dent depth */
     bool estimate_shoulder; /* fit H_s too (header, Shoulder); false: cfg's */
+    double slip;           /* the model's slip (header, Slip), 1: < 0 (the default) the
+                              lags', >= 0 as given (0: none, no slip stage) */
 } ds_fit_options;
 
 typedef struct ds_fit_result {
@@ -204,7 +208,7 @@ typedef struct ds_fit_result {
     size_t passages;             /* passages averaged */
     double misfit;               /* S(D), 1 (0: perfect) */
     double depth;                /* H_d of the model fitted (D, misfit, model), m */
-    ds_fit_depth_source depth_source;
+    ds_fit_source depth_source;
     double depth_interval[2];    /* m, low, high (ESTIMATED and PRIOR only) */
     double depth_best;           /* depth of least misfit, m (ESTIMATED and PRIOR only) */
     bool depth_lower_bound;      /* deeper dents look alike: depth_interval[0] is a lower
@@ -213,14 +217,15 @@ typedef struct ds_fit_result {
                                     or the shoulder was to be estimated (under 4: neither
                                     was, header) */
     double shoulder_height;      /* H_s of the model fitted, m */
-    ds_fit_depth_source shoulder_source;
+    ds_fit_source shoulder_source;
     double shoulder_interval[2]; /* m, low, high (ESTIMATED and PRIOR only) */
     double shoulder_best;        /* H_s of least misfit, m (ESTIMATED and PRIOR only) */
     bool shoulder_lower_bound;   /* higher shoulders look alike: shoulder_interval[0] is a
                                     lower bound, [1] is DS_FIT_SHOULDER_MAX */
-    double slip;                 /* simulation.slip of the model fitted (0: none; header,
-                                    Slip) */
-    double slip_measured;        /* the least slip the bands' lags show (header, Slip) */
+    double slip;                 /* simulation.slip of the model fitted, 1 (0: none;
+                                    header, Slip) */
+    double slip_measured;        /* the least slip the bands' lags show, 1 (header, Slip) */
+    bool slip_given;             /* opt->slip >= 0: the slip was given, not the lags' */
     int simulations;             /* model runs made */
     double *averaged;            /* A_j, M values (envelope, x's unit); owned */
     double *model;               /* g B(j - tau; D) + c, M values; owned */

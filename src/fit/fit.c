@@ -51,6 +51,7 @@ void ds_fit_options_default(ds_fit_options *o)
     o->seed = 1;
     o->estimate_depth = true;
     o->estimate_shoulder = true;
+    o->slip = -1.0;
 }
 
 void ds_fit_result_free(ds_fit_result *r)
@@ -561,7 +562,7 @@ typedef struct fit_grid {
 
 /* What a grid stage gives (ds_fit_result's depth_* or shoulder_*). */
 typedef struct grid_estimate {
-    ds_fit_depth_source source;
+    ds_fit_source source;
     double interval[2]; /* m */
     double best;        /* least misfit's value, m */
     bool lower_bound;
@@ -799,9 +800,9 @@ static int grid_stage(ds_fit_result *r, const fit_passages *fp, fit_draws *dr, f
         *dr = df->d[kp];
         df->d[kp] = (fit_draws){0};
         *e = least;
-        e->source = all      ? DS_FIT_DEPTH_UNDETERMINED
-                    : inside ? (kp == kb ? DS_FIT_DEPTH_ESTIMATED : DS_FIT_DEPTH_PRIOR)
-                             : DS_FIT_DEPTH_ESTIMATED;
+        e->source = all      ? DS_FIT_SOURCE_UNDETERMINED
+                    : inside ? (kp == kb ? DS_FIT_SOURCE_ESTIMATED : DS_FIT_SOURCE_PRIOR)
+                             : DS_FIT_SOURCE_ESTIMATED;
         *g->slot = df->H[kp];
         /* the least misfit's interval (the value's uncertainty in it) and,
          * for the prior's fit, that fit's own bootstrap interval */
@@ -816,7 +817,7 @@ static int grid_stage(ds_fit_result *r, const fit_passages *fp, fit_draws *dr, f
 }
 
 /* A stage's estimate into the result's fields of its parameter. */
-static void grid_report(const grid_estimate *e, ds_fit_depth_source *source, double interval[2],
+static void grid_report(const grid_estimate *e, ds_fit_source *source, double interval[2],
                         double *best, bool *lower_bound)
 {
     *source = e->source;
@@ -987,7 +988,7 @@ static int slip_stage(ds_fit_result *r, const fit_passages *fp, fit_model *fm, d
         st = model_stage(&c, fp, fm, opt, &d, err);
     double fm_slip = fm->slip;
     fm->slip = 0.0;
-    if (!st && c.misfit < r->misfit - d.noise) {
+    if (!st && (r->slip_given || c.misfit < r->misfit - d.noise)) {
         double k = c.diameter / r->diameter;
         c.diameter_interval[0] = fmin(c.diameter_interval[0], k * r->diameter_interval[0]);
         c.diameter_interval[1] = fmax(c.diameter_interval[1], k * r->diameter_interval[1]);
@@ -1002,7 +1003,8 @@ static int slip_stage(ds_fit_result *r, const fit_passages *fp, fit_model *fm, d
         free(c.model);
     }
     draws_free(&d);
-    return st;
+    /* a model that cannot run with slip leaves the fit without it */
+    return st == DS_ERR_NOMEM ? st : DS_OK;
 }
 
 /* Relative width of r's interval, the choice among bands. */
@@ -1081,20 +1083,21 @@ int ds_fit_run(ds_fit_result *r, const double *x, size_t n, double fs, const ds_
      * narrower, deeper one look alike, and the rim's events merge */
     bool dent = !strcmp(opt->shape, "dent");
     bool shoulder = opt->estimate_shoulder && dent;
-    best.depth_source = DS_FIT_DEPTH_GIVEN;
-    best.shoulder_source = dent ? DS_FIT_DEPTH_GIVEN : DS_FIT_SHOULDER_NONE;
+    best.depth_source = DS_FIT_SOURCE_GIVEN;
+    best.shoulder_source = dent ? DS_FIT_SOURCE_GIVEN : DS_FIT_SOURCE_NO_SHOULDER;
     if (!st && (opt->estimate_depth || shoulder)) {
         best.depth_samples = best.diameter * fs / best.surface_speed;
         bool resolved = best.depth_samples >= FIT_DEPTH_MIN_SAMPLES;
         if (opt->estimate_depth)
-            best.depth_source = DS_FIT_DEPTH_FEW_SAMPLES;
+            best.depth_source = DS_FIT_SOURCE_FEW_SAMPLES;
         if (shoulder)
-            best.shoulder_source = DS_FIT_DEPTH_FEW_SAMPLES;
+            best.shoulder_source = DS_FIT_SOURCE_FEW_SAMPLES;
         if (resolved)
             st = depth_shoulder(&best, &best_fp, &best_dr, &fm, cfg, opt, shoulder, err);
     }
-    /* slip: cfg's where given (> 0), else the lags' (dentsim/fit.h, Slip) */
-    double slip = cfg->simulation.slip > 0.0 ? cfg->simulation.slip : lag_slip;
+    /* slip: opt's where given (>= 0), else the lags' (dentsim/fit.h, Slip) */
+    best.slip_given = opt->slip >= 0.0;
+    double slip = best.slip_given ? opt->slip : lag_slip;
     best.slip_measured = lag_slip;
     if (!st && slip * P >= FIT_SLIP_MIN_SAMPLES)
         st = slip_stage(&best, &best_fp, &fm, slip, opt, err);
