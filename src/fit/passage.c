@@ -215,18 +215,28 @@ static void lag_rows(const lag_em *e, double *rows, const double *src, const lon
  * sqrt(L_k(mode_k)) (the norm of its best positive multiple of t_k: an
  * inner-race passage out of the load zone, spread wide, adds little to the
  * mean and so to its smear).  A delta when no passage has an amplitude. */
+/* Passage k's most likely lag (the mode of its posterior, index into the
+ * lags) and its amplitude in the mean, g_k = sqrt(L_k(mode)) (0 without). */
+static size_t lag_mode(const lag_em *e, size_t k, double *g)
+{
+    const double *r = e->r + k * e->nl, *L = e->L + k * e->nl;
+    size_t mode = 0;
+    for (size_t li = 1; li < e->nl; li++)
+        if (r[li] > r[mode])
+            mode = li;
+    *g = isfinite(L[mode]) && L[mode] > 0.0 ? sqrt(L[mode]) : 0.0;
+    return mode;
+}
+
 static void lag_kernel(const lag_em *e, double *K)
 {
     size_t nk = 2 * e->nl - 1;
     double total = 0.0;
     memset(K, 0, nk * sizeof *K);
     for (size_t k = 0; k < e->np; k++) {
-        const double *r = e->r + k * e->nl, *L = e->L + k * e->nl;
-        size_t mode = 0;
-        for (size_t li = 1; li < e->nl; li++)
-            if (r[li] > r[mode])
-                mode = li;
-        double g = isfinite(L[mode]) && L[mode] > 0.0 ? sqrt(L[mode]) : 0.0;
+        const double *r = e->r + k * e->nl;
+        double g;
+        size_t mode = lag_mode(e, k, &g);
         total += g;
         for (size_t li = 0; li < e->nl; li++)
             K[li + e->nl - 1 - mode] += g * r[li];
@@ -248,13 +258,9 @@ static double lag_slip(const lag_em *e, double P)
 {
     double sw = 0.0, s1 = 0.0, s2 = 0.0;
     for (size_t k = 0; k < e->np; k++) {
-        const double *r = e->r + k * e->nl, *L = e->L + k * e->nl;
-        size_t mode = 0;
-        for (size_t li = 1; li < e->nl; li++)
-            if (r[li] > r[mode])
-                mode = li;
-        double g = isfinite(L[mode]) && L[mode] > 0.0 ? sqrt(L[mode]) : 0.0;
-        sw += g, s1 += g * (double)mode, s2 += g * (double)mode * (double)mode;
+        double g;
+        double mode = (double)lag_mode(e, k, &g);
+        sw += g, s1 += g * mode, s2 += g * mode * mode;
     }
     if (!(sw > 0.0))
         return 0.0;
