@@ -48,7 +48,7 @@ static void help(FILE *out)
             "and the shoulder's crest at --set's dent.shoulder_location - dent.diameter/2\n"
             "outside the rim.  --set dent.depth=H fixes the depth at H instead of\n"
             "estimating it, --set dent.shoulder_height=H the shoulder height,\n"
-            "--set simulation.slip=S the model's slip (0: none).\n\n"
+            "--set simulation.slip=S the slip the model's passages show (0: none).\n\n"
             "FILE is read as by dentsim analyze (a run directory, a .mat file with CWRU\n"
             "names recognised, or a CSV file with a header row).\n\n"
             "  --race R       outer or inner (default: the race analyze diagnoses)\n"
@@ -250,10 +250,11 @@ static void grid_json(cJSON *j, const grid_view *v)
     }
 }
 
-/* Where the model's slip comes from (dentsim/fit.h, Slip). */
+/* Where the model's slip comes from (dentsim/fit.h, Slip): its JSON word. */
 static const char *slip_source(const ds_fit_result *r)
 {
-    return r->slip_given ? "given" : r->slip > 0.0 ? "estimated" : "none";
+    static const char *const word[] = {"none", "estimated", "not kept", "given", "model failed"};
+    return word[r->slip_source];
 }
 
 static void print_text(const fit_args *a, const ds_config *cfg, const ds_fit_result *r)
@@ -275,15 +276,29 @@ static void print_text(const fit_args *a, const ds_config *cfg, const ds_fit_res
     grid_view dv = depth_view(r), sv = shoulder_view(r);
     grid_text(&dv, r->depth_samples, a->shape);
     grid_text(&sv, r->depth_samples, a->shape);
-    if (r->slip_given)
-        printf("      slip %.2f %% in the model, given (--set simulation.slip); the lags show "
-               "%.2f %%\n", r->slip * 100.0, r->slip_measured * 100.0);
-    else if (r->slip > 0.0)
-        printf("      slip %.2f %% in the model: the passages' lags show %.2f %%\n",
-               r->slip * 100.0, r->slip_measured * 100.0);
-    else
-        printf("      no slip in the model: the passages' lags show %.2f %% (under half a "
-               "sample, or its fit no better within the noise)\n", r->slip_measured * 100.0);
+    double lags = r->slip_measured * 100.0;
+    switch (r->slip_source) {
+    case DS_FIT_SLIP_GIVEN:
+        printf("      slip %.2f %% in the model, its lags showing the %.2f %% given (--set "
+               "simulation.slip); the recording's show %.2f %%\n", r->slip * 100.0,
+               r->slip_target * 100.0, lags);
+        break;
+    case DS_FIT_SLIP_ESTIMATED:
+        printf("      slip %.2f %% in the model, its lags showing the %.2f %% the "
+               "recording's show\n", r->slip * 100.0, lags);
+        break;
+    case DS_FIT_SLIP_NOT_KEPT:
+        printf("      no slip in the model: the passages' lags show %.2f %%, whose fit is no "
+               "better within the noise\n", lags);
+        break;
+    case DS_FIT_SLIP_FAILED:
+        printf("      no slip in the model: the passages' lags show %.2f %%, at which the model "
+               "could not run\n", lags);
+        break;
+    default:
+        printf("      no slip in the model: the passages' lags show %.2f %%, under half a "
+               "sample\n", lags);
+    }
 }
 
 static char *result_json(const fit_args *a, const ds_config *cfg, const ds_fit_result *r)
@@ -328,6 +343,7 @@ static char *result_json(const fit_args *a, const ds_config *cfg, const ds_fit_r
     cJSON_AddNumberToObject(j, "slip", r->slip);
     cJSON_AddStringToObject(j, "slip_source", slip_source(r));
     cJSON_AddNumberToObject(j, "slip_measured", r->slip_measured);
+    cJSON_AddNumberToObject(j, "slip_target", r->slip_target);
     cJSON_AddStringToObject(j, "model", cfg->model.type);
     cJSON_AddStringToObject(j, "channel", ds_channel_name((int)cfg->output.channel));
     grid_view dv = depth_view(r), sv = shoulder_view(r);

@@ -20,14 +20,24 @@ FITARGS= INTERVAL=yes
 TOL=0.015 sized outer_2dof_48k_1mm_slip_20dB 1 outer 2dof 48 0.01 20dB
 "$DENTSIM" fit "$W/outer_2dof_48k_1mm_slip_20dB" --race outer --set simulation.slip=0 --json \
   > "$W/noslip.json" 2>"$W/err" || fail "--set simulation.slip=0: $(cat "$W/err")"
-json_get "$W/outer_2dof_48k_1mm_slip_20dB.json" "1 if j['slip_source'] == 'estimated' and 0.005 < j['slip_measured'] < 0.015 and j['slip'] > 0 and 'with slip in the model' in j['method'] else 0" \
+json_get "$W/outer_2dof_48k_1mm_slip_20dB.json" "1 if j['slip_source'] == 'estimated' and 0.005 < j['slip_measured'] < 0.015 and 0.005 < j['slip'] < 0.015 and j['slip_target'] == j['slip_measured'] and 'with slip in the model' in j['method'] else 0" \
   | grep -qx 1 && ok "slip estimated: the lags show $(json_get "$W/outer_2dof_48k_1mm_slip_20dB.json" "j['slip_measured']") (simulated 0.01), the model fitted with slip" \
   || fail "slip: $(json_get "$W/outer_2dof_48k_1mm_slip_20dB.json" "(j.get('slip'), j.get('slip_source'), j.get('slip_measured'))")"
 json_get "$W/noslip.json" "1 if j['slip_source'] == 'given' and j['slip'] == 0 and abs(j['diameter_m'] / 1e-3 - 1) > abs($(json_get "$W/outer_2dof_48k_1mm_slip_20dB.json" "j['diameter_m']") / 1e-3 - 1) else 0" \
   | grep -qx 1 && ok "--set simulation.slip=0: the model without slip, $(json_get "$W/noslip.json" "j['diameter_m']") m, farther from 1 mm" \
   || fail "--set simulation.slip=0: $(json_get "$W/noslip.json" "(j.get('slip'), j.get('slip_source'), j.get('diameter_m'))")"
+# a slip given is what the model's lags are made to show (and its fit kept)
+"$DENTSIM" fit "$W/outer_2dof_48k_1mm_slip_20dB" --race outer --set simulation.slip=0.01 --json \
+  > "$W/slip1.json" 2>"$W/err" || fail "--set simulation.slip=0.01: $(cat "$W/err")"
+json_get "$W/slip1.json" "1 if j['slip_source'] == 'given' and j['slip_target'] == 0.01 and 0.005 < j['slip'] < 0.015 and abs(j['diameter_m'] / 1e-3 - 1) <= 0.015 else 0" \
+  | grep -qx 1 && ok "--set simulation.slip=0.01: given, the model's lags at 1 %, $(json_get "$W/slip1.json" "j['diameter_m']") m within 1.5 %" \
+  || fail "--set simulation.slip=0.01: $(json_get "$W/slip1.json" "(j.get('slip'), j.get('slip_source'), j.get('slip_target'), j.get('diameter_m'))")"
 sized inner_5dof_12k_2mm 2 inner 5dof 12 0 off
 sized outer_2dof_48k_0.2mm 0.2 outer 2dof 48 0 off
+# without slip the lags show none: no slip stage
+json_get "$W/outer_2dof_48k_0.2mm.json" "1 if j['slip_source'] == 'none' and j['slip'] == 0 and j['slip_measured'] * j['period_s'] * j['sample_rate_hz'] < 0.5 else 0" \
+  | grep -qx 1 && ok "no slip simulated: slip_source none, the lags show $(json_get "$W/outer_2dof_48k_0.2mm.json" "j['slip_measured']")" \
+  || fail "no slip simulated: $(json_get "$W/outer_2dof_48k_0.2mm.json" "(j.get('slip'), j.get('slip_source'), j.get('slip_measured'))")"
 # a passage of 1.4 samples does not resolve the depth (a wider, shallower
 # dent looks alike: 0.438 mm when it was estimated): assumed, and said so
 "$DENTSIM" run --no-plots -o "$W/small12" --set dent.diameter=0.2mm --set dent.race=inner \

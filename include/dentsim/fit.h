@@ -142,13 +142,22 @@
  * bootstrap) with the model at slip s: FIT_SLIP_PASSAGES (32) passages
  * from a fixed seed (common random numbers: S(D) smooth in D), its
  * simulation.slip scaled so that its own passages' lags show s by the same
- * rule, aligned and smeared by the lag kernel as without slip.  That fit
- * is kept where s is given, or where its misfit is less than the earlier
- * one's by more than the passages' noise N (at 0 dB noise inflates the
- * lags' s, and a gain within N is no evidence); slip is then the model's
- * simulation.slip, else 0.  Its interval is joined with the earlier one
- * moved by the ratio of the diameters (the depth's and the shoulder's
- * uncertainty).
+ * rule (in the band kept; one run at the diameter kept; capped at
+ * DS_FIT_SLIP_MAX; unscaled where the model's lags show none), aligned
+ * and smeared by the lag kernel as without slip.  A given slip > 0 is,
+ * like the lags', what the model's lags are made to show (slip_target),
+ * whatever the passage's span in samples (1 mm outer race, 2-DOF, 48 kHz,
+ * 1 % slip, 20 dB, given 1 %: 0.998 mm so; 0.972 mm with 1 % as the
+ * model's simulation.slip unscaled, whose 32 draws spread less).  That fit
+ * is kept where s is given, or where its misfit is
+ * less than the earlier one's by more than the passages' noise N (at 0 dB
+ * noise inflates the lags' s, and a gain within N is no evidence); slip is
+ * then the model's simulation.slip, else 0; slip_source says which.  Its
+ * interval is the hull of its own and the earlier one moved by the ratio
+ * of the diameters: the earlier one holds the depth's and the shoulder's
+ * uncertainty, and also the widening the residual of the model without
+ * slip gave it (conservative).  The depth and the shoulder height are
+ * those of the model without slip: only the diameter is fitted again.
  *
  * Units: SI, lengths in m, times in s, rates in Hz.  Threads: ds_fit_run
  * holds no shared state; calls may run side by side.
@@ -173,6 +182,17 @@ extern "C" {
 
 /* Where the model's depth (or shoulder height) comes from (header, Depth,
  * Shoulder). */
+#define DS_FIT_SLIP_MAX 0.1 /* the model's largest slip, 1 (simulation.slip's range) */
+
+/* Where the model's slip comes from (header, Slip). */
+typedef enum ds_fit_slip_source {
+    DS_FIT_SLIP_NONE,      /* the lags show under half a sample: no slip stage */
+    DS_FIT_SLIP_ESTIMATED, /* the lags' slip, its fit kept */
+    DS_FIT_SLIP_NOT_KEPT,  /* the lags' slip fitted no better within the noise */
+    DS_FIT_SLIP_GIVEN,     /* opt->slip (0: none) */
+    DS_FIT_SLIP_FAILED     /* the model could not run with the slip: none */
+} ds_fit_slip_source;
+
 typedef enum ds_fit_source {
     DS_FIT_SOURCE_GIVEN,        /* opt->estimate_depth (_shoulder) false: cfg's */
     DS_FIT_SOURCE_ESTIMATED,    /* the least misfit's */
@@ -192,7 +212,7 @@ typedef struct ds_fit_options {
     bool estimate_depth;   /* fit H_d too (header, Depth); false: cfg's dent depth */
     bool estimate_shoulder; /* fit H_s too (header, Shoulder); false: cfg's */
     double slip;           /* the model's slip (header, Slip), 1: < 0 (the default) the
-                              lags', >= 0 as given (0: none, no slip stage) */
+                              lags', in [0, DS_FIT_SLIP_MAX] as given (0: none) */
 } ds_fit_options;
 
 typedef struct ds_fit_result {
@@ -225,7 +245,9 @@ typedef struct ds_fit_result {
     double slip;                 /* simulation.slip of the model fitted, 1 (0: none;
                                     header, Slip) */
     double slip_measured;        /* the least slip the bands' lags show, 1 (header, Slip) */
-    bool slip_given;             /* opt->slip >= 0: the slip was given, not the lags' */
+    ds_fit_slip_source slip_source; /* where slip comes from (header, Slip) */
+    double slip_target;          /* the slip the model's lags were made to show, 1 (0:
+                                    no slip stage) */
     int simulations;             /* model runs made */
     double *averaged;            /* A_j, M values (envelope, x's unit); owned */
     double *model;               /* g B(j - tau; D) + c, M values; owned */

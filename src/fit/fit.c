@@ -23,7 +23,6 @@
 #define FIT_MIN_PASSAGES 8
 #define FIT_COHERENT 1
 #define FIT_SLIP_MIN_SAMPLES 0.5 /* the slip stage where s P reaches it (dentsim/fit.h, Slip) */
-#define FIT_SLIP_MAX 0.1          /* simulation.slip's largest (the configuration's range) */
 
 /* The bands the fit is tried in, times f_s (dentsim/fit.h). */
 static const double fit_bands[][2] = {{0.03125, 0.25}, {0.125, 0.375}, {0.25, 0.5}, {0.125, 0.5}};
@@ -420,6 +419,9 @@ static int check_options(const ds_fit_options *opt, ds_error *err)
                             opt->shape ? opt->shape : "(none)");
     if (opt->race != DS_RACE_OUTER && opt->race != DS_RACE_INNER)
         return ds_error_set(err, DS_ERR_INPUT, "fit: race must be outer or inner");
+    if (opt->slip > DS_FIT_SLIP_MAX)
+        return ds_error_set(err, DS_ERR_INPUT, "fit: slip %g; accepted: [0, %g] (or < 0: the "
+                            "lags')", opt->slip, DS_FIT_SLIP_MAX);
     return DS_OK;
 }
 
@@ -965,30 +967,40 @@ static int depth_shoulder(ds_fit_result *r, const fit_passages *fp, fit_draws *d
 static int slip_stage(ds_fit_result *r, const fit_passages *fp, fit_model *fm, double s,
                       const ds_fit_options *opt, ds_error *err)
 {
+    bool given = r->slip_source == DS_FIT_SLIP_GIVEN;
     ds_fit_result c = *r;
     c.model = NULL; /* c borrows r->averaged */
     fit_draws d = {0};
     fm->depth = r->depth; /* the model r was fitted with */
     if (!strcmp(opt->shape, "dent"))
         fm->shoulder = r->shoulder_height;
-    /* the model's simulation.slip set so that its passages' lags show s,
-     * as the recording's do: its few draws' spread differs from the
-     * parameter's (FIT_SLIP_PASSAGES: by about 1/sqrt(2 x 32), 12 %), and
-     * the estimate's own bias cancels; the offsets scale with the
-     * parameter at a fixed seed, so one run sets it */
+    fm->band[0] = r->band_hz[0]; /* the band kept: a given depth skips the stages that set it */
+    fm->band[1] = r->band_hz[1];
+    fm->slip = s;
+    r->slip_target = s;
+    /* the model's simulation.slip set so that its passages' lags show s
+     * (given or the recording's lags'): its few draws' spread differs from
+     * the parameter's (FIT_SLIP_PASSAGES: by about 1/sqrt(2 x 32), 12 %),
+     * and the rule's own bias cancels against the recording's; the offsets
+     * scale with the parameter at a fixed seed, so one run sets it (where
+     * its lags show none, s stands) */
     double *b = malloc(r->m * sizeof *b);
     int st = b ? DS_OK : ds_error_set(err, DS_ERR_NOMEM, "fit: out of memory");
-    fm->slip = s;
     if (!st)
         st = ds_fit_model_passage(fm, r->diameter, b, err);
     free(b);
     if (!st && fm->shown_slip > 0.0)
-        fm->slip = fmin(s * s / fm->shown_slip, FIT_SLIP_MAX);
+        fm->slip = fmin(s * s / fm->shown_slip, DS_FIT_SLIP_MAX);
     if (!st)
         st = model_stage(&c, fp, fm, opt, &d, err);
     double fm_slip = fm->slip;
     fm->slip = 0.0;
-    if (!st && (r->slip_given || c.misfit < r->misfit - d.noise)) {
+    if (st && !given)
+        r->slip_source = DS_FIT_SLIP_FAILED;
+    else if (!st && !given)
+        r->slip_source = c.misfit < r->misfit - d.noise ? DS_FIT_SLIP_ESTIMATED
+                                                        : DS_FIT_SLIP_NOT_KEPT;
+    if (!st && (given || r->slip_source == DS_FIT_SLIP_ESTIMATED)) {
         double k = c.diameter / r->diameter;
         c.diameter_interval[0] = fmin(c.diameter_interval[0], k * r->diameter_interval[0]);
         c.diameter_interval[1] = fmax(c.diameter_interval[1], k * r->diameter_interval[1]);
@@ -1003,8 +1015,9 @@ static int slip_stage(ds_fit_result *r, const fit_passages *fp, fit_model *fm, d
         free(c.model);
     }
     draws_free(&d);
-    /* a model that cannot run with slip leaves the fit without it */
-    return st == DS_ERR_NOMEM ? st : DS_OK;
+    /* a model that cannot run with slip leaves the fit without it (a
+     * given slip fails the fit, as a given depth the model cannot run) */
+    return st == DS_ERR_NOMEM || (st && given) ? st : DS_OK;
 }
 
 /* Relative width of r's interval, the choice among bands. */
@@ -1096,10 +1109,11 @@ int ds_fit_run(ds_fit_result *r, const double *x, size_t n, double fs, const ds_
             st = depth_shoulder(&best, &best_fp, &best_dr, &fm, cfg, opt, shoulder, err);
     }
     /* slip: opt's where given (>= 0), else the lags' (dentsim/fit.h, Slip) */
-    best.slip_given = opt->slip >= 0.0;
-    double slip = best.slip_given ? opt->slip : lag_slip;
+    bool given = opt->slip >= 0.0;
+    best.slip_source = given ? DS_FIT_SLIP_GIVEN : DS_FIT_SLIP_NONE;
+    double slip = given ? opt->slip : lag_slip;
     best.slip_measured = lag_slip;
-    if (!st && slip * P >= FIT_SLIP_MIN_SAMPLES)
+    if (!st && (given ? slip > 0.0 : slip * P >= FIT_SLIP_MIN_SAMPLES))
         st = slip_stage(&best, &best_fp, &fm, slip, opt, err);
     ds_fit_passages_free(&best_fp);
     draws_free(&best_dr);

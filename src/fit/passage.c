@@ -208,13 +208,6 @@ static void lag_rows(const lag_em *e, double *rows, const double *src, const lon
     }
 }
 
-/* The lag kernel K(d) = sum_k g_k r_k(mode_k + d) / sum_k g_k into
- * K[2 nl - 1]: how the weighting by the posteriors spreads a passage about
- * its most likely lag (a fractional lag split between two integer lags
- * included), each passage counted by its amplitude in the mean, g_k =
- * sqrt(L_k(mode_k)) (the norm of its best positive multiple of t_k: an
- * inner-race passage out of the load zone, spread wide, adds little to the
- * mean and so to its smear).  A delta when no passage has an amplitude. */
 /* Passage k's most likely lag (the mode of its posterior, index into the
  * lags) and its amplitude in the mean, g_k = sqrt(L_k(mode)) (0 without). */
 static size_t lag_mode(const lag_em *e, size_t k, double *g)
@@ -228,6 +221,13 @@ static size_t lag_mode(const lag_em *e, size_t k, double *g)
     return mode;
 }
 
+/* The lag kernel K(d) = sum_k g_k r_k(mode_k + d) / sum_k g_k into
+ * K[2 nl - 1]: how the weighting by the posteriors spreads a passage about
+ * its most likely lag (a fractional lag split between two integer lags
+ * included), each passage counted by its amplitude in the mean, g_k =
+ * sqrt(L_k(mode_k)) (the norm of its best positive multiple of t_k: an
+ * inner-race passage out of the load zone, spread wide, adds little to the
+ * mean and so to its smear).  A delta when no passage has an amplitude. */
 static void lag_kernel(const lag_em *e, double *K)
 {
     size_t nk = 2 * e->nl - 1;
