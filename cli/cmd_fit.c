@@ -26,7 +26,11 @@ static void help(FILE *out)
             "  the passages of the ball over the defect are cut at the fault period\n"
             "  (BPFO or BPFI, re-estimated within +-2 %%), aligned (slip) and averaged\n"
             "  on the envelope of a band about fs/4 wide or more (four are tried; the one\n"
-            "  giving the narrowest interval is kept);\n"
+            "  giving the narrowest interval is kept); on the inner race, where slip\n"
+            "  moves a passage by under a sample and the dent spans 4 samples or more,\n"
+            "  the bands are fitted again with the passages folded and weighted by the\n"
+            "  load zone (a Fourier series of their energies in the shaft's phase),\n"
+            "  and that fit kept where its misfit is the lower;\n"
             "  (a) the entry event and the exit impulse of the averaged passage, times\n"
             "      the ball's surface speed over the race, give a first length;\n"
             "  (b) dentsim's own model of the bearing is simulated for trial diameters\n"
@@ -257,6 +261,13 @@ static const char *slip_source(const ds_fit_result *r)
     return word[r->slip_source];
 }
 
+/* How the passages were averaged (dentsim/fit.h): its JSON word. */
+static const char *averaging_word(const ds_fit_result *r)
+{
+    static const char *const word[] = {"aligned", "folded", "folded, load-weighted"};
+    return word[r->averaging];
+}
+
 static void print_text(const fit_args *a, const ds_config *cfg, const ds_fit_result *r)
 {
     printf("dentsim fit — %s\n\n", a->file);
@@ -264,8 +275,9 @@ static void print_text(const fit_args *a, const ds_config *cfg, const ds_fit_res
            "model fit, bootstrap over %zu passages).\n\n",
            r->race == DS_RACE_OUTER ? "Outer" : "Inner", r->diameter * 1e3,
            r->diameter_interval[0] * 1e3, r->diameter_interval[1] * 1e3, r->passages);
-    printf("  fault period %.5f ms (kinematics %.5f ms), %zu passages of %zu samples at %g Hz\n",
-           r->period * 1e3, r->nominal_period * 1e3, r->passages, r->m, r->fs);
+    printf("  fault period %.5f ms (kinematics %.5f ms), %zu passages of %zu samples at %g Hz, "
+           "%s\n", r->period * 1e3, r->nominal_period * 1e3, r->passages, r->m, r->fs,
+           averaging_word(r));
     printf("  envelope band %.1f-%.1f Hz; ball surface speed over the race %.4f m/s\n",
            r->band_hz[0], r->band_hz[1], r->surface_speed);
     printf("  (a) entry to exit %.4f ms -> %.3f mm\n", r->event_separation * 1e3,
@@ -314,9 +326,9 @@ static char *result_json(const fit_args *a, const ds_config *cfg, const ds_fit_r
     bool dgrid = r->depth_source != DS_FIT_SOURCE_GIVEN;
     bool sgrid = r->shoulder_source != DS_FIT_SOURCE_GIVEN &&
                  r->shoulder_source != DS_FIT_SOURCE_NO_SHOULDER;
-    char method[256];
+    char method[384];
     snprintf(method, sizeof method,
-             "model fit (GSL Brent over the diameter, seeded by the entry-exit separation%s%s%s%s); "
+             "model fit (GSL Brent over the diameter, seeded by the entry-exit separation%s%s%s%s%s); "
              "interval: bootstrap over passages",
              dgrid || sgrid ? ", at each " : "",
              dgrid && sgrid ? "depth and shoulder height"
@@ -324,7 +336,10 @@ static char *result_json(const fit_args *a, const ds_config *cfg, const ds_fit_r
              : sgrid        ? "shoulder height"
                             : "",
              dgrid || sgrid ? " of a grid where the passage resolves them" : "",
-             r->slip > 0.0 ? ", with slip in the model" : "");
+             r->slip > 0.0 ? ", with slip in the model" : "",
+             r->averaging == DS_FIT_FOLDED_WEIGHTED ? "; passages folded and weighted by the load zone"
+             : r->averaging == DS_FIT_FOLDED        ? "; passages folded"
+                                                    : "");
     cJSON_AddStringToObject(j, "method", method);
     cJSON_AddNumberToObject(j, "diameter_m", r->diameter);
     double iv[2] = {r->diameter_interval[0], r->diameter_interval[1]};
@@ -337,6 +352,7 @@ static char *result_json(const fit_args *a, const ds_config *cfg, const ds_fit_r
     double b[2] = {r->band_hz[0], r->band_hz[1]};
     cJSON_AddItemToObject(j, "band_hz", cJSON_CreateDoubleArray(b, 2));
     cJSON_AddNumberToObject(j, "passages", (double)r->passages);
+    cJSON_AddStringToObject(j, "averaging", averaging_word(r));
     cJSON_AddNumberToObject(j, "sample_rate_hz", r->fs);
     cJSON_AddNumberToObject(j, "misfit", r->misfit);
     cJSON_AddNumberToObject(j, "simulations", r->simulations);

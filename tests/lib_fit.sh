@@ -2,16 +2,17 @@
 # tests/test_fit.sh and tests/test_fit_estimates.sh (two scripts so that ctest
 # runs their fits side by side).  Source it after lib.sh with $W set.
 
-# sized NAME D_MM RACE MODEL KHZ SLIP SNR [RUN ARGS...]: simulate 1 s, fit, check
-# the diameter within TOL (default 0.10, 10 %) and, unless INTERVAL=no, the
-# interval holding it
+# sized NAME D_MM RACE MODEL KHZ SLIP SNR [RUN ARGS...]: simulate DURATION
+# (default 1 s), fit, check the diameter within TOL (default 0.10, 10 %) and,
+# unless INTERVAL=no, the interval holding it; with AVERAGING set, the fit's
+# averaging of the passages (its JSON word) that
 sized() {
   local name=$1 d=$2 race=$3 model=$4 khz=$5 slip=$6 snr=$7; shift 7
   local loc
   loc=$("$PYTHON" -c "print('%gmm' % ($d / 2 + 0.02))")
   "$DENTSIM" run --no-plots -o "$W/$name" --set "dent.diameter=${d}mm" --set "dent.race=$race" \
     --set "model.type=$model" --set "simulation.sample_rate=${khz}kHz" --set "simulation.slip=$slip" \
-    --set "simulation.noise_snr=$snr" --set "simulation.duration=1s" \
+    --set "simulation.noise_snr=$snr" --set "simulation.duration=${DURATION:-1s}" \
     --set "dent.shoulder_location=$loc" "$@" >/dev/null 2>"$W/err" \
     || { fail "$name: dentsim run failed: $(cat "$W/err")"; return; }
   if ! "$DENTSIM" fit "$W/$name" --race "$race" --set "model.type=$model" $FITARGS --json \
@@ -25,6 +26,12 @@ sized() {
   local tol=${TOL:-0.10}
   close "$got" "${d}e-3" "$tol" && ok "$name: diameter $got m within $tol of ${d} mm" \
     || fail "$name: diameter $got m, want ${d} mm within $tol"
+  if [ -n "$AVERAGING" ]; then
+    local avg
+    avg=$(json_get "$W/$name.json" "j['averaging']")
+    [ "$avg" = "$AVERAGING" ] && ok "$name: passages $avg" \
+      || fail "$name: passages $avg, want $AVERAGING"
+  fi
   [ "$INTERVAL" = no ] && return
   "$PYTHON" -c "import sys; lo,hi,t=map(float,sys.argv[1:]); sys.exit(0 if lo<=t<=hi else 1)" \
     "$lo" "$hi" "${d}e-3" && ok "$name: interval [$lo, $hi] m holds ${d} mm" \

@@ -24,6 +24,19 @@ sized outer_5dof_48k_1mm_slip_20dB 1 outer 5dof 48 0.01 20dB
 # model's are not: sized 1.119 mm (interval 0.228-1.242) until the model's
 # average was smeared by the recording's lag kernel (docs/model.md §14.3)
 sized outer_5dof_12k_1mm_slip_0dB 1 outer 5dof 12 0.01 0dB
+# the inner race at 12 kHz, 0 dB, on the 5-DOF model: its passages out of
+# the load zone carry noise only, and at 0 dB their lags' posteriors align
+# them partly onto it: sized 4.43 mm (0.12-5.32) until the bands were
+# fitted again with the passages folded and weighted by the load zone
+# (docs/model.md §14.1, step 5)
+AVERAGING="folded, load-weighted" sized inner_5dof_12k_1mm_slip_0dB 1 inner 5dof 12 0.01 0dB
+# ... but not where the aligned fit spans under 4 samples: folded there,
+# this 0.2 mm dent (1.4 samples) was sized 0.904 mm
+AVERAGING=aligned DURATION=2s sized inner_2dof_12k_0.2mm_slip_20dB 0.2 inner 2dof 12 0.01 20dB
+# ... nor where the folded fit's misfit is the higher: with weak noise the
+# fold's slip smear, which the model lacks, fits worse and long (this 10 s
+# record of a 0.7 mm dent: S 0.0037 against 0.0016, sized 0.910 mm folded)
+AVERAGING=aligned DURATION=10s sized inner_2dof_12k_0.7mm_slip_20dB 0.7 inner 2dof 12 0.01 20dB
 # dents deeper and shallower than the default 5 um, the depth left to the
 # fit (docs/model.md §14.5): with the depth assumed at 5 um the 20 um dent
 # was sized 0.889 mm (0.847-0.923) and the 2 um one 1.064 mm (1.045-1.082,

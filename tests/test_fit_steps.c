@@ -4,9 +4,12 @@
  * floor; two impulses are found at their separation; a pulse train's period
  * is found from a nominal 0.4 % off; a Gaussian smeared by a Gaussian kernel
  * is the Gaussian of the summed variances; passages at whole-sample lags
- * have the delta for their lag kernel. */
+ * have the delta for their lag kernel; passages whose pulse the load zone
+ * modulates are weighted, their weighted mean nearer the pulse than the
+ * plain mean, and equal loads weighted uniformly. */
 #include <math.h>
 #include <stdbool.h>
+#include <stdio.h>
 #include <stdlib.h>
 
 #include "check.h"
@@ -78,12 +81,12 @@ static void period_of_pulse_train(void)
     check_abs("period of a 100.37-sample pulse train from a nominal 100", got, P, 0.02);
     fit_passages fp;
     ds_error err;
-    int st = ds_fit_passages_cut(&fp, e, NULL, n, got, 1.0, 8, &err);
+    int st = ds_fit_passages_cut(&fp, e, NULL, n, got, 1.0, 0.0, 0.0, 8, &err);
     check_int("passages cut", st, DS_OK);
     double np = (double)fp.n_pass, want = (double)n / P;
     check_true("about n/P passages", np + 3.0 >= want && np < want);
     ds_fit_passages_free(&fp);
-    st = ds_fit_passages_cut(&fp, e, NULL, 500, got, 1.0, 8, &err);
+    st = ds_fit_passages_cut(&fp, e, NULL, 500, got, 1.0, 0.0, 0.0, 8, &err);
     check_int("5 periods: too few passages", st, DS_ERR_INPUT);
     check_contains("and says so", err.message, "at least 8");
     free(e);
@@ -137,7 +140,7 @@ static void alignment_of_jittered_passages(void)
     double *e = pulse_train(n, P, 0.1, 7, 2, 2.0, slip_lag);
     fit_passages fp;
     ds_error err;
-    int st = ds_fit_passages_cut(&fp, e, NULL, n, (double)P, 1.0, 8, &err);
+    int st = ds_fit_passages_cut(&fp, e, NULL, n, (double)P, 1.0, 0.0, 0.0, 8, &err);
     check_int("jittered passages cut", st, DS_OK);
     /* passage k of fp is record passage first + k; first = 1 (the lag
      * window must fit before it), so even record passages are odd rows */
@@ -219,7 +222,7 @@ static void lag_kernel_of_whole_lags(void)
     double *e = pulse_train(n, P, 0.05, 11, 1, 1.5, whole_lag);
     fit_passages fp;
     ds_error err;
-    int st = ds_fit_passages_cut(&fp, e, NULL, n, (double)P, 1.0, 8, &err);
+    int st = ds_fit_passages_cut(&fp, e, NULL, n, (double)P, 1.0, 0.0, 0.0, 8, &err);
     check_int("passages cut", st, DS_OK);
     double ksum = 0.0;
     for (long d = -fp.kw; d <= fp.kw; d++)
@@ -250,7 +253,7 @@ static void noiseless_fractional_lags(void)
             }
             fit_passages fp;
             ds_error err;
-            if (ds_fit_passages_cut(&fp, e, NULL, n, (double)P, 4.0, 1, &err) == DS_OK) {
+            if (ds_fit_passages_cut(&fp, e, NULL, n, (double)P, 4.0, 0.0, 0.0, 1, &err) == DS_OK) {
                 tried++;
                 bool finite = true;
                 for (size_t i = 0; i < fp.n_pass * fp.m; i++)
@@ -290,18 +293,97 @@ static void slip_of_gaussian_lags(void)
     double *e = pulse_train(n, P, 0.05, 3, 1, 2.0, one_percent_lag);
     fit_passages fp;
     ds_error err;
-    int st = ds_fit_passages_cut(&fp, e, NULL, n, (double)P, 1.0, 8, &err);
+    int st = ds_fit_passages_cut(&fp, e, NULL, n, (double)P, 1.0, 0.0, 0.0, 8, &err);
     check_int("slipping passages cut", st, DS_OK);
     check_abs("lags of sd 2 samples in 200: slip 1 %", st ? 0.0 : fp.slip, 0.01, 0.0015);
     if (!st)
         ds_fit_passages_free(&fp);
     free(e);
     e = pulse_train(n, P, 0.05, 3, 1, 2.0, zero_lag);
-    st = ds_fit_passages_cut(&fp, e, NULL, n, (double)P, 1.0, 8, &err);
+    st = ds_fit_passages_cut(&fp, e, NULL, n, (double)P, 1.0, 0.0, 0.0, 8, &err);
     check_int("passages at one lag cut", st, DS_OK);
     check_abs("passages at one lag: no slip", st ? 1.0 : fp.slip, 0.0, 1e-12);
     if (!st)
         ds_fit_passages_free(&fp);
+    free(e);
+}
+
+
+/* Load-zone weights (docs/model.md §14.1).  Passages of 100 samples, the
+ * shaft turning once in 537 (5.37 passages: the inner race), the pulse's
+ * amplitude a Gaussian of the shaft phase (the load zone, sd 0.5 rad) in
+ * noise of 0.5 on a floor of 1: the passages are weighted (modulated), the
+ * kernel stays a delta (a fold), and the weighted mean is nearer the pulse
+ * than the plain mean (1 - r^2 against the clean pulse at least 2 times
+ * less: measured 0.079 against 0.237).  Energies without a modulation
+ * (equal loads, noise alone) give uniform weights, exactly. */
+static double load_amplitude(double phi)
+{
+    double d = remainder(phi - M_PI, 2.0 * M_PI);
+    return exp(-0.5 * d * d / (0.5 * 0.5));
+}
+
+static void load_zone_weights(void)
+{
+    size_t P = 100, n = 400 * P;
+    double shaft = 537.0, *e = malloc(n * sizeof *e);
+    unsigned long long rng = 11;
+    for (size_t i = 0; i < n; i++)
+        e[i] = 1.0 + 0.5 * gauss(&rng);
+    for (size_t k = 0; (k + 1) * P < n; k++) {
+        double a = load_amplitude(2.0 * M_PI * fmod((double)(k * P), shaft) / shaft);
+        for (int j = -10; j <= 10; j++)
+            e[k * P + 50 + (size_t)j] += a * bump((double)j, 0.0, 3.0);
+    }
+    fit_passages fp;
+    ds_error err;
+    int st = ds_fit_passages_cut(&fp, e, NULL, n, (double)P, 1.0, shaft, FIT_LOAD_SIGNIFICANCE, 8,
+                                 &err);
+    check_int("load-zone passages cut", st, DS_OK);
+    if (!st) {
+        check_true("load-zone passages weighted", fp.wt != NULL);
+        check_abs("and folded: the kernel a delta", fp.kernel[fp.kw], 1.0, 1e-12);
+        double wmean[100], umean[100], r2[2];
+        ds_fit_passages_mean(&fp, NULL, fp.n_pass, wmean);
+        double *wt = fp.wt;
+        fp.wt = NULL;
+        ds_fit_passages_mean(&fp, NULL, fp.n_pass, umean);
+        fp.wt = wt;
+        for (int v = 0; v < 2; v++) {
+            const double *x = v ? umean : wmean;
+            double mx = 0.0, mb = 0.0, sxy = 0.0, sxx = 0.0, syy = 0.0;
+            for (size_t j = 0; j < P; j++)
+                mx += x[j] / (double)P, mb += bump((double)j, 50.0, 3.0) / (double)P;
+            for (size_t j = 0; j < P; j++) {
+                double dx = x[j] - mx, db = bump((double)j, 50.0, 3.0) - mb;
+                sxy += dx * db, sxx += dx * dx, syy += db * db;
+            }
+            r2[v] = 1.0 - sxy * sxy / (sxx * syy);
+        }
+        printf("load-zone weights: 1 - r^2 weighted %.4f, uniform %.4f\n", r2[0], r2[1]);
+        check_true("the weighted mean is 2 times nearer the pulse than the plain mean",
+                   r2[0] * 2.0 < r2[1]);
+        ds_fit_passages_free(&fp);
+    }
+    /* equal loads: energies 1 + noise at any phase */
+    size_t np = 300;
+    double E[300], phi[300], w[300], wmax = 0.0, wmin = 1.0;
+    bool modulated = true;
+    for (size_t k = 0; k < np; k++) {
+        E[k] = 1.0 + 0.1 * gauss(&rng);
+        phi[k] = 2.0 * M_PI * fmod((double)k * 100.0, shaft) / shaft;
+    }
+    st = ds_fit_load_weights(E, phi, np, FIT_LOAD_SIGNIFICANCE, w, &modulated);
+    for (size_t k = 0; k < np; k++)
+        wmax = fmax(wmax, w[k]), wmin = fmin(wmin, w[k]);
+    check_int("equal loads: status", st, DS_OK);
+    check_true("equal loads: not modulated", !modulated);
+    check_abs("equal loads: weights uniform", wmax - wmin, 0.0, 0.0);
+    check_abs("equal loads: weights 1/np", wmax, 1.0 / (double)np, 1e-15);
+    for (size_t k = 0; k < np; k++)
+        E[k] = 2.0;
+    st = ds_fit_load_weights(E, phi, np, 1.0, w, &modulated);
+    check_true("equal noiseless energies: uniform", !st && !modulated && w[0] == 1.0 / (double)np);
     free(e);
 }
 
@@ -316,5 +398,6 @@ int main(void)
     lag_kernel_of_whole_lags();
     noiseless_fractional_lags();
     slip_of_gaussian_lags();
+    load_zone_weights();
     return check_summary();
 }

@@ -20,7 +20,22 @@
  * of the r_k); the passage is the r_k-weighted mean of its cuts.  A strong
  * passage is aligned as by its best lag; one carrying little signal (noise,
  * the inner race out of the load zone) falls back on pi instead of locking
- * onto its noise.  The mean of the weighted band-limited waveforms is
+ * onto its noise.  On the inner race (the dent turning through the load
+ * zone), where a slip of 1 % moves a passage by under a sample (0.01 P < 1:
+ * 12 kHz, not 48 kHz), and where the bands' aligned fit sizes the dent at 4
+ * samples or more (D f_s / v_d >= 4: shorter, the fold's smear is not
+ * small), the bands are fitted again (the pass of lower misfit kept: where the
+ * noise is weak the fold's slip smear fits worse) with the passages folded, each its cut at
+ * floor(k P) (the posteriors give the slip only; at 0 dB they align the
+ * passages partly onto their noise), and weighted by the load zone: passage
+ * k's energy E_k (mean square of its envelope, noise included) is fitted
+ * over all passages by a Fourier series F of order 3 in its shaft phase
+ * phi_k = 2 pi frac(floor(k P) omega / (2 pi f_s)), and
+ * w_k = max(0, F(phi_k) - F_5), F_5 the 5th percentile of the F(phi_k),
+ * normalised to sum 1; uniform where the harmonics are not significant (F
+ * test at 1 %).  Elsewhere (the outer race, the inner at 48 kHz) the
+ * passages stay aligned and uniform.  The
+ * (w_k-weighted) mean of the band-limited waveforms is
  * taken, and its envelope (over the same band, the passage taken as
  * periodic) is the averaged passage A_j, j = 0..M-1, M = round(P):
  * averaging before the envelope removes noise that the envelope's
@@ -42,10 +57,13 @@
  * H_s (Shoulder below), the
  * shoulder crest at the same distance outside the rim (s_s - a kept), over
  * 2 passages (outer race) or one revolution of the shaft (inner race), and
- * folds it as the recording, its mean waveform smeared (circularly) by the
+ * folds it as the recording (inner race: weighted by the same rule over its
+ * own passages, no test, where the recording's are), its mean waveform
+ * smeared (circularly) by the
  * recording's lag kernel K(d) = sum_k g_k r_k(mode_k + d) / sum_k g_k
  * (g_k = sqrt L_k at the mode: the passage's amplitude in the mean), the
- * spread the posteriors give the recording's passages and not the model's:
+ * spread the posteriors give the recording's passages and not the model's (a delta
+ * on the inner race, folded):
  * B_j(D).  The misfit is
  *     S(D) = min over g, c, tau of
  *            sum_j (A_j - g B(j - tau; D) - c)^2 / sum_j (A_j - mean A)^2
@@ -61,7 +79,9 @@
  * the trial diameters are built once each (ds_envelope_cache).
  *
  * The interval: a bootstrap over passages.  B resamples (with replacement)
- * of the aligned passages give averaged passages A^b; each is fitted over
+ * of the aligned passages (each drawn with its weight w_k: the resamples'
+ * spread N is then the weighted mean's noise) give averaged passages A^b;
+ * each is fitted over
  * the diameters already simulated (S^b at each, the minimum of the parabola
  * through the best three), and the interval is the 2.5 and 97.5 percentiles
  * of the D^b, their distances from D in ln D scaled by
@@ -184,6 +204,13 @@ extern "C" {
  * Shoulder). */
 #define DS_FIT_SLIP_MAX 0.1 /* the model's largest slip, 1 (simulation.slip's range) */
 
+/* How the kept band's passages were averaged (header, above). */
+typedef enum ds_fit_averaging {
+    DS_FIT_ALIGNED,        /* aligned by their lags' posteriors, uniform */
+    DS_FIT_FOLDED,         /* the inner race folded, uniform (no load-zone modulation found) */
+    DS_FIT_FOLDED_WEIGHTED /* the inner race folded and weighted by the load zone */
+} ds_fit_averaging;
+
 /* Where the model's slip comes from (header, Slip). */
 typedef enum ds_fit_slip_source {
     DS_FIT_SLIP_NONE,      /* the lags show under half a sample: no slip stage */
@@ -246,6 +273,7 @@ typedef struct ds_fit_result {
                                     header, Slip) */
     double slip_measured;        /* the least slip the bands' lags show, 1 (header, Slip) */
     ds_fit_slip_source slip_source; /* where slip comes from (header, Slip) */
+    ds_fit_averaging averaging;  /* how the passages were averaged (header) */
     double slip_target;          /* the slip the model's lags were made to show, 1 (0:
                                     no slip stage) */
     int simulations;             /* model runs made */

@@ -25,7 +25,7 @@
 #define FIT_SLIP_MIN_SAMPLES 0.5 /* the slip stage where s P reaches it (dentsim/fit.h, Slip) */
 
 /* The bands the fit is tried in, times f_s (dentsim/fit.h). */
-static const double fit_bands[][2] = {{0.03125, 0.25}, {0.125, 0.375}, {0.25, 0.5}, {0.125, 0.5}};
+static const double fit_band_fs[][2] = {{0.03125, 0.25}, {0.125, 0.375}, {0.25, 0.5}, {0.125, 0.5}};
 
 /* The simulated trial diameters and their model passages. */
 typedef struct trials {
@@ -441,6 +441,7 @@ static int model_stage(ds_fit_result *r, const fit_passages *fp, fit_model *fm,
     /* the model's passages smeared as the recording's are (§14.3) */
     fm->kernel = fp->kernel;
     fm->kw = fp->kw;
+    fm->weighted = fp->wt != NULL; /* averaged as the recording's (§14.1) */
     int runs = fm->runs;
     double dmax = 0.98 * ds_fit_model_max_diameter(fm);
     /* from half a sample of travel (or 20 um) to half the ball spacing */
@@ -478,7 +479,7 @@ static int model_stage(ds_fit_result *r, const fit_passages *fp, fit_model *fm,
 /* The passages of band r->band_hz (fp) and r's fields they give: the
  * averaged passage and stage (a). */
 static int band_passages(ds_fit_result *r, fit_passages *fp, const double *x, size_t n,
-                         double P, ds_error *err)
+                         double P, double shaft, ds_error *err)
 {
     double fs = r->fs;
     double *env = malloc(2 * n * sizeof *env), *wave = env ? env + n : NULL;
@@ -488,7 +489,8 @@ static int band_passages(ds_fit_result *r, fit_passages *fp, const double *x, si
     *fp = (fit_passages){0};
     if (!st)
         st = ds_fit_passages_cut(fp, env, FIT_COHERENT ? wave : NULL, n, P,
-                                 ds_fit_noise_kappa(fs, r->band_hz), FIT_MIN_PASSAGES, err);
+                                 ds_fit_noise_kappa(fs, r->band_hz), shaft,
+                                 FIT_LOAD_SIGNIFICANCE, FIT_MIN_PASSAGES, err);
     free(env);
     if (!st) {
         r->passages = fp->n_pass;
@@ -527,7 +529,7 @@ static int fit_in_band(ds_fit_result *r, fit_passages *fp, const double *x, size
                        fit_model *fm, const ds_config *cfg, const ds_fit_options *opt,
                        fit_draws *dr, ds_error *err)
 {
-    int st = band_passages(r, fp, x, n, P, err);
+    int st = band_passages(r, fp, x, n, P, ds_fit_model_shaft(fm), err);
     if (!st)
         st = depth_model(r, fp, fm, cfg, opt, dr, err);
     return st;
@@ -1026,6 +1028,41 @@ static double rel_width(const ds_fit_result *r)
     return (r->diameter_interval[1] - r->diameter_interval[0]) / r->diameter;
 }
 
+/* The fit in each candidate band fit_band_fs[] (or opt's given one, band),
+ * with fm's fold: the one of the narrowest relative interval into best,
+ * with its passages and draws; lag_slip the least slip any band's lags
+ * show.  r holds the fields every band shares. */
+static int fit_bands(ds_fit_result *best, fit_passages *best_fp, fit_draws *best_dr,
+                     double *lag_slip, const ds_fit_result *r, const double *x, size_t n,
+                     double P, const double band[2], fit_model *fm, const ds_config *cfg,
+                     const ds_fit_options *opt, ds_error *err)
+{
+    double fs = r->fs;
+    size_t nb = opt->band_hi_hz > 0.0 ? 1 : sizeof fit_band_fs / sizeof fit_band_fs[0];
+    int st = DS_OK;
+    for (size_t b = 0; !st && b < nb; b++) {
+        ds_fit_result c = *r;
+        c.band_hz[0] = nb == 1 ? band[0] : fit_band_fs[b][0] * fs;
+        c.band_hz[1] = nb == 1 ? band[1] : fit_band_fs[b][1] * fs;
+        fit_draws dr = {0};
+        fit_passages fp = {0};
+        st = fit_in_band(&c, &fp, x, n, P, fm, cfg, opt, &dr, err);
+        if (!st)
+            *lag_slip = fmin(*lag_slip, fp.slip);
+        if (!st && (!best->averaged || rel_width(&c) < rel_width(best))) {
+            ds_fit_result_free(best);
+            ds_fit_passages_free(best_fp);
+            draws_free(best_dr);
+            *best = c, *best_fp = fp, *best_dr = dr;
+        } else {
+            ds_fit_result_free(&c);
+            ds_fit_passages_free(&fp);
+            draws_free(&dr);
+        }
+    }
+    return st;
+}
+
 int ds_fit_run(ds_fit_result *r, const double *x, size_t n, double fs, const ds_config *cfg,
                const ds_fit_options *opt, ds_error *err)
 {
@@ -1064,33 +1101,40 @@ int ds_fit_run(ds_fit_result *r, const double *x, size_t n, double fs, const ds_
     if (st)
         return st;
     fm.coherent = FIT_COHERENT;
-    /* the fit in each candidate band (or the given one); the one of the
-     * narrowest relative interval is kept */
-    size_t nb = opt->band_hi_hz > 0.0 ? 1 : sizeof fit_bands / sizeof fit_bands[0];
+    /* the fit in each candidate band, aligned; on the inner race at a rate
+     * where slip moves a passage by under a sample, where the aligned fit
+     * resolves the passage, again folded and load-weighted, that pass kept
+     * where its misfit is the lower (§14.1): below 4 samples the weighted
+     * fold follows too few passages' noise (a 0.2 mm dent at 12 kHz sized 4
+     * times long), and where the noise is weak the fold's slip smear, which
+     * the model lacks, makes it fit worse and long (0.7 mm, 20 dB, 10 s:
+     * S 0.0037 against 0.0016, 0.910 mm against 0.714) */
     ds_fit_result best = {0};
     fit_passages best_fp = {0}; /* the kept band's passages and draws, for the depth */
     fit_draws best_dr = {0};
     double lag_slip = INFINITY; /* the least any band's lags show (dentsim/fit.h, Slip) */
-    for (size_t b = 0; !st && b < nb; b++) {
-        ds_fit_result c = *r;
-        c.band_hz[0] = nb == 1 ? band[0] : fit_bands[b][0] * fs;
-        c.band_hz[1] = nb == 1 ? band[1] : fit_bands[b][1] * fs;
-        fit_draws dr = {0};
-        fit_passages fp = {0};
-        st = fit_in_band(&c, &fp, x, n, P, &fm, cfg, opt, &dr, err);
-        if (!st)
-            lag_slip = fmin(lag_slip, fp.slip);
-        if (!st && (!best.averaged || rel_width(&c) < rel_width(&best))) {
-            ds_fit_result_free(&best);
-            ds_fit_passages_free(&best_fp);
-            draws_free(&best_dr);
-            best = c, best_fp = fp, best_dr = dr;
-        } else {
-            ds_fit_result_free(&c);
-            ds_fit_passages_free(&fp);
-            draws_free(&dr);
-        }
+    st = fit_bands(&best, &best_fp, &best_dr, &lag_slip, r, x, n, P, band, &fm, cfg, opt, err);
+    fm.fold = true;
+    if (!st && ds_fit_model_shaft(&fm) > 0.0 &&
+        best.diameter * fs / best.surface_speed >= FIT_DEPTH_MIN_SAMPLES) {
+        ds_fit_result fb = {0};
+        fit_passages fb_fp = {0};
+        fit_draws fb_dr = {0};
+        double fb_slip = INFINITY;
+        st = fit_bands(&fb, &fb_fp, &fb_dr, &fb_slip, r, x, n, P, band, &fm, cfg, opt, err);
+        bool folded = !st && fb.misfit < best.misfit;
+        ds_fit_result *drop = folded ? &best : &fb;
+        ds_fit_result_free(drop);
+        ds_fit_passages_free(folded ? &best_fp : &fb_fp);
+        draws_free(folded ? &best_dr : &fb_dr);
+        if (folded)
+            best = fb, best_fp = fb_fp, best_dr = fb_dr, lag_slip = fb_slip;
+        fm.fold = folded;
+    } else {
+        fm.fold = false;
     }
+    fm.weighted = best_fp.wt != NULL; /* the later stages' model averaged as the kept band's */
+    best.averaging = !fm.fold ? DS_FIT_ALIGNED : fm.weighted ? DS_FIT_FOLDED_WEIGHTED : DS_FIT_FOLDED;
     /* the depth, then the shoulder at the depth kept, only where the
      * passage is resolved: over fewer samples a wider, shallower dent and a
      * narrower, deeper one look alike, and the rim's events merge */

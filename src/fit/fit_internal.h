@@ -20,6 +20,7 @@
 typedef struct fit_passages {
     double *p;     /* n_pass rows of m envelope samples; owned */
     double *w;     /* the same rows of the band-limited waveform, or NULL; owned */
+    double *wt;    /* n_pass load-zone weights >= 0 (passage.c), or NULL: uniform; owned */
     size_t n_pass; /* passages kept */
     size_t m;      /* samples a passage */
     double *kernel; /* the lag kernel K(d), d = -kw..kw (index d + kw), sum 1; owned */
@@ -39,10 +40,33 @@ double ds_fit_refine_period(const double *env, size_t n, double p0);
  * band-limited waveform whose envelope env is; may be NULL) alike: each row
  * the mean of the passage's cuts at lags within +-6 % of P weighted by the
  * lags' posterior (dentsim/fit.h, passage.c), kappa the samples per
- * independent noise sample of env.  DS_ERR_INPUT if fewer than min_pass
- * passages fit. */
+ * independent noise sample of env.  shaft > 0 (samples a shaft revolution:
+ * the inner race, docs/model.md §14.1) folds the passages as cut, at k P
+ * (the lags' posteriors give the slip only: fp->slip; the kernel a delta),
+ * and weights them by the load zone: fp->wt = ds_fit_load_weights of their
+ * energies at the shaft phase of their start, at significance alpha (NULL,
+ * uniform, where not modulated); shaft 0 aligns them as above, uniform.
+ * DS_ERR_INPUT if fewer than min_pass passages fit. */
 int ds_fit_passages_cut(fit_passages *fp, const double *env, const double *wave, size_t n,
-                        double P, double kappa, size_t min_pass, ds_error *err);
+                        double P, double kappa, double shaft, double alpha, size_t min_pass,
+                        ds_error *err);
+
+/* Load-zone weights (docs/model.md §14.1): w[k] = max(0, F(phi[k]) - F_5),
+ * F the Fourier series in phi of order H = min(FIT_LOAD_ORDER, (np - 1) / 2)
+ * fitted by least squares to the passages' energies E[k] (mean square of
+ * the envelope over the passage, noise included), phi[k] their shaft
+ * phases (rad), F_5 the 5th percentile of F(phi[k]) (the noise floor and
+ * the load's least).  The series is fitted over all passages, few
+ * parameters, so a passage's weight owes little to its own noise.  Sum 1.
+ * *modulated: the harmonics are significant at level alpha (F test of the
+ * 2H harmonics against a constant: p < alpha; alpha >= 1: wherever E
+ * varies, a noiseless record's; alpha <= 0: never); where not, or np < 3,
+ * or every w is 0, w is uniform (equal loads, or noise alone).  0, or
+ * DS_ERR_NOMEM. */
+#define FIT_LOAD_ORDER 3
+#define FIT_LOAD_SIGNIFICANCE 0.01 /* the recording's alpha */
+int ds_fit_load_weights(const double *E, const double *phi, size_t np, double alpha, double *w,
+                        bool *modulated);
 
 /* Samples per independent sample of an envelope over band (Hz) at fs:
  * fs / (band width), the envelope's correlation time 1/width. */
@@ -66,7 +90,9 @@ int ds_fit_average(const fit_passages *fp, const size_t *pick, size_t count, dou
  * recording's (dentsim/fit.h).  scratch: m values. */
 void ds_fit_smear(double *x, size_t m, const double *K, long kw, double *scratch);
 
-/* out[m] = mean of the rows pick[0..count-1] (pick NULL: all rows). */
+/* out[m] = mean of the rows pick[0..count-1] (pick NULL: all rows),
+ * weighted by fp->wt (a row drawn twice counts twice; uniform when the
+ * picked weights sum to 0). */
 void ds_fit_passages_mean(const fit_passages *fp, const size_t *pick, size_t count, double *out);
 
 void ds_fit_passages_free(fit_passages *fp);
@@ -112,6 +138,10 @@ typedef struct fit_model {
     size_t m;
     int column;                /* output column of cfg's channel */
     bool coherent;             /* average the waveform, then take its envelope */
+    bool fold;                 /* ds_fit_model_shaft's rule applied (ds_fit_run sets it
+                                * where the aligned fit resolves the passage, §14.1) */
+    bool weighted;             /* the recording's passages load-weighted (fp->wt): the
+                                * model's alike (alpha 1), else uniform (alpha 0) */
     const double *kernel;      /* the recording's lag kernel in band, or NULL; borrowed */
     long kw;                   /* its half-width, samples */
     double depth;              /* H_d of the trial dents, m (cfg's first dent's at init) */
@@ -133,6 +163,15 @@ int ds_fit_model_init(fit_model *fm, const ds_config *cfg, const ds_fit_options 
 /* 0, or DS_ERR_INPUT when D is outside what the model admits (b untouched),
  * or the simulation's status. */
 int ds_fit_model_passage(fit_model *fm, double D, double *b, ds_error *err);
+/* The passages' fold and load-zone weighting (ds_fit_passages_cut's
+ * shaft, docs/model.md §14.1), where fm->fold: the samples a shaft revolution at the
+ * measured period on the inner race (the dent turns through the load zone)
+ * where a slip of FIT_FOLD_SLIP moves a passage by under a sample
+ * (FIT_FOLD_SLIP P < 1: the fold's smear; 12 kHz, P = 74, not 48 kHz,
+ * P = 296); else 0: aligned, uniform (the outer race: the load at the dent
+ * is constant). */
+#define FIT_FOLD_SLIP 0.01
+double ds_fit_model_shaft(const fit_model *fm);
 /* The largest diameter the model admits (half the ball spacing arc), m. */
 double ds_fit_model_max_diameter(const fit_model *fm);
 void ds_fit_model_free(fit_model *fm);

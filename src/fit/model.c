@@ -55,6 +55,12 @@ int ds_fit_model_init(fit_model *fm, const ds_config *cfg, const ds_fit_options 
     return DS_OK;
 }
 
+double ds_fit_model_shaft(const fit_model *fm)
+{
+    bool fold = fm->fold && fm->opt->race == DS_RACE_INNER && fm->speed > 0.0 && FIT_FOLD_SLIP * fm->P < 1.0;
+    return fold ? 2.0 * M_PI * fm->fs / fm->speed : 0.0;
+}
+
 double ds_fit_model_max_diameter(const fit_model *fm)
 {
     ds_geometry g;
@@ -167,7 +173,8 @@ int ds_fit_model_passage(fit_model *fm, double D, double *b, ds_error *err)
     fit_passages fp = {0};
     if (!st && n > 2 * skip)
         st = ds_fit_passages_cut(&fp, env + skip, fm->coherent ? wave + skip : NULL, n - 2 * skip,
-                                 fm->P, ds_fit_noise_kappa(fm->fs, fm->band), 1, err);
+                                 fm->P, ds_fit_noise_kappa(fm->fs, fm->band),
+                                 ds_fit_model_shaft(fm), fm->weighted ? 1.0 : 0.0, 1, err);
     else if (!st)
         st = ds_error_set(err, DS_ERR_NUMERIC, "fit: the model run is too short");
     if (!st)

@@ -7,6 +7,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <gsl/gsl_blas.h>
+#include <gsl/gsl_cdf.h>
+#include <gsl/gsl_multifit.h>
+#include <gsl/gsl_sort.h>
+#include <gsl/gsl_statistics_double.h>
+
 #include "dentsim/signal.h"
 
 void ds_fit_fold(const double *env, size_t n, double P, double *sum, size_t *cnt, size_t bins)
@@ -270,12 +276,15 @@ static double lag_slip(const lag_em *e, double P)
 
 #define FIT_EM_ROUNDS 8 /* EM rounds: pi and the weights settle in 3-5 */
 
-static void mean_rows(const double *rows, size_t m, const size_t *pick, size_t count, double *out);
+static void mean_rows(const double *rows, size_t m, const double *wt, const size_t *pick,
+                      size_t count, double *out);
 
 /* Align fp's rows (cut at start[], lags within +-w) by FIT_EM_ROUNDS of EM;
- * the lag kernel and the slip (P the period, samples) from the posteriors. */
+ * the lag kernel and the slip (P the period, samples) from the posteriors.
+ * fold: the slip from the posteriors, but the rows left as cut, at k P
+ * (the posteriors replaced by lag 0: a plain fold, the kernel a delta). */
 static int align(fit_passages *fp, const double *env, const double *wave, size_t n,
-                 const long *start, long w, double kappa, double P)
+                 const long *start, long w, double kappa, double P, bool fold)
 {
     lag_em e = {fp->m, fp->n_pass, (size_t)(2 * w + 1), w, kappa, NULL, NULL, NULL, NULL, NULL};
     e.pi = malloc(e.nl * sizeof *e.pi);
@@ -287,22 +296,90 @@ static int align(fit_passages *fp, const double *env, const double *wave, size_t
     for (size_t l = 0; !st && l < e.nl; l++)
         e.pi[l] = 1.0 / (double)e.nl;
     for (int round = 0; !st && round < FIT_EM_ROUNDS; round++) {
-        mean_rows(fp->p, e.m, NULL, e.np, e.mean);
+        mean_rows(fp->p, e.m, NULL, NULL, e.np, e.mean);
         lag_weights(&e, lag_scores(&e, fp, env, n, start));
+        lag_rows(&e, fp->p, env, start);
+    }
+    if (!st)
+        fp->slip = lag_slip(&e, P);
+    if (!st && fold) {
+        for (size_t k = 0; k < e.np; k++)
+            for (size_t l = 0; l < e.nl; l++)
+                e.r[k * e.nl + l] = (long)l == w;
         lag_rows(&e, fp->p, env, start);
     }
     if (!st && wave)
         lag_rows(&e, fp->w, wave, start);
     if (!st)
         lag_kernel(&e, fp->kernel);
-    if (!st)
-        fp->slip = lag_slip(&e, P);
     free(e.pi), free(e.L), free(e.r), free(e.mean), free(e.t);
     return st;
 }
 
+int ds_fit_load_weights(const double *E, const double *phi, size_t np, double alpha, double *w,
+                        bool *modulated)
+{
+    size_t H = np >= 3 ? (np - 1) / 2 : 0;
+    if (H > FIT_LOAD_ORDER)
+        H = FIT_LOAD_ORDER;
+    size_t nc = 2 * H + 1;
+    double total = 0.0;
+    *modulated = false;
+    if (H > 0) {
+        gsl_matrix *X = gsl_matrix_alloc(np, nc), *cov = gsl_matrix_alloc(nc, nc);
+        gsl_vector *y = gsl_vector_alloc(np), *c = gsl_vector_alloc(nc);
+        gsl_multifit_linear_workspace *ws = gsl_multifit_linear_alloc(np, nc);
+        double *F = malloc(2 * np * sizeof *F), *sorted = F ? F + np : NULL, chisq;
+        int st = X && cov && y && c && ws && F ? DS_OK : DS_ERR_NOMEM;
+        for (size_t k = 0; !st && k < np; k++) {
+            gsl_matrix_set(X, k, 0, 1.0);
+            for (size_t h = 1; h <= H; h++) {
+                gsl_matrix_set(X, k, 2 * h - 1, cos((double)h * phi[k]));
+                gsl_matrix_set(X, k, 2 * h, sin((double)h * phi[k]));
+            }
+            gsl_vector_set(y, k, E[k]);
+        }
+        /* the modulation against none: F = ((RSS_0 - RSS) / 2H) / (RSS / (np - 2H - 1)) */
+        double mean = 0.0, rss0 = 0.0;
+        for (size_t k = 0; !st && k < np; k++)
+            mean += E[k] / (double)np;
+        for (size_t k = 0; !st && k < np; k++)
+            rss0 += (E[k] - mean) * (E[k] - mean);
+        bool fitted = alpha > 0.0 && !st &&
+                      gsl_multifit_linear(X, y, c, cov, &chisq, ws) == GSL_SUCCESS;
+        *modulated = fitted && rss0 > 0.0 &&
+                     (alpha >= 1.0 || np <= nc || chisq <= 1e-12 * rss0 ||
+                      gsl_cdf_fdist_Q((rss0 - chisq) / (double)(nc - 1) /
+                                          (chisq / (double)(np - nc)),
+                                      (double)(nc - 1), (double)(np - nc)) < alpha);
+        if (*modulated) {
+            for (size_t k = 0; k < np; k++) {
+                gsl_vector_const_view row = gsl_matrix_const_row(X, k);
+                gsl_blas_ddot(&row.vector, c, &F[k]);
+                sorted[k] = F[k];
+            }
+            gsl_sort(sorted, 1, np);
+            double floor5 = gsl_stats_quantile_from_sorted_data(sorted, 1, np, 0.05);
+            for (size_t k = 0; k < np; k++) {
+                w[k] = fmax(0.0, F[k] - floor5);
+                total += w[k];
+            }
+        }
+        gsl_matrix_free(X), gsl_matrix_free(cov), gsl_vector_free(y), gsl_vector_free(c);
+        gsl_multifit_linear_free(ws);
+        free(F);
+        if (st)
+            return st;
+    }
+    *modulated = *modulated && total > 0.0;
+    for (size_t k = 0; k < np; k++)
+        w[k] = *modulated ? w[k] / total : 1.0 / (double)np;
+    return DS_OK;
+}
+
 int ds_fit_passages_cut(fit_passages *fp, const double *env, const double *wave, size_t n,
-                        double P, double kappa, size_t min_pass, ds_error *err)
+                        double P, double kappa, double shaft, double alpha, size_t min_pass,
+                        ds_error *err)
 {
     memset(fp, 0, sizeof *fp);
     size_t m = (size_t)lround(P);
@@ -334,7 +411,32 @@ int ds_fit_passages_cut(fit_passages *fp, const double *env, const double *wave,
         start[k] = (long)floor((double)(first + k) * P);
         memcpy(fp->p + k * m, env + start[k], m * sizeof *env);
     }
-    int st = align(fp, env, wave, n, start, w, kappa, P);
+    int st = DS_OK;
+    if (shaft > 0.0) {
+        /* the load-zone weights from the passages as cut, at the shaft
+         * phase of their start */
+        double *E = malloc(2 * count * sizeof *E), *phi = E ? E + count : NULL;
+        fp->wt = malloc(count * sizeof *fp->wt);
+        st = E && fp->wt ? DS_OK : DS_ERR_NOMEM;
+        for (size_t k = 0; !st && k < count; k++) {
+            const double *row = fp->p + k * m;
+            double e = 0.0;
+            for (size_t j = 0; j < m; j++)
+                e += row[j] * row[j];
+            E[k] = e / (double)m;
+            phi[k] = 2.0 * M_PI * fmod((double)start[k], shaft) / shaft;
+        }
+        bool modulated = false;
+        if (!st)
+            st = ds_fit_load_weights(E, phi, count, alpha, fp->wt, &modulated);
+        free(E);
+        if (!modulated) { /* uniform */
+            free(fp->wt);
+            fp->wt = NULL;
+        }
+    }
+    if (!st)
+        st = align(fp, env, wave, n, start, w, kappa, P, shaft > 0.0);
     free(start);
     if (st) {
         ds_fit_passages_free(fp);
@@ -343,17 +445,26 @@ int ds_fit_passages_cut(fit_passages *fp, const double *env, const double *wave,
     return DS_OK;
 }
 
-/* out[m] = the mean of rows pick[] of rows[]. */
-static void mean_rows(const double *rows, size_t m, const size_t *pick, size_t count, double *out)
+/* out[m] = the mean of rows pick[] of rows[], weighted by wt (NULL, or
+ * picked weights summing to 0: uniform). */
+static void mean_rows(const double *rows, size_t m, const double *wt, const size_t *pick,
+                      size_t count, double *out)
 {
+    double total = 0.0;
+    for (size_t i = 0; wt && i < count; i++)
+        total += wt[pick ? pick[i] : i];
+    if (!(total > 0.0))
+        wt = NULL, total = (double)count;
     memset(out, 0, m * sizeof *out);
     for (size_t i = 0; i < count; i++) {
-        const double *row = rows + (pick ? pick[i] : i) * m;
+        size_t k = pick ? pick[i] : i;
+        const double *row = rows + k * m;
+        double q = wt ? wt[k] : 1.0;
         for (size_t j = 0; j < m; j++)
-            out[j] += row[j];
+            out[j] += q * row[j];
     }
     for (size_t j = 0; j < m; j++)
-        out[j] /= (double)count;
+        out[j] /= total;
 }
 
 void ds_fit_passages_free(fit_passages *fp)
@@ -362,13 +473,14 @@ void ds_fit_passages_free(fit_passages *fp)
         return;
     free(fp->p);
     free(fp->w);
+    free(fp->wt);
     free(fp->kernel);
     memset(fp, 0, sizeof *fp);
 }
 
 void ds_fit_passages_mean(const fit_passages *fp, const size_t *pick, size_t count, double *out)
 {
-    mean_rows(fp->p, fp->m, pick, count, out);
+    mean_rows(fp->p, fp->m, fp->wt, pick, count, out);
 }
 
 void ds_fit_smear(double *x, size_t m, const double *K, long kw, double *scratch)
@@ -393,12 +505,12 @@ int ds_fit_average(const fit_passages *fp, const size_t *pick, size_t count, dou
                    double *out, ds_error *err)
 {
     if (!fp->w) {
-        mean_rows(fp->p, fp->m, pick, count, out);
+        mean_rows(fp->p, fp->m, fp->wt, pick, count, out);
         if (kernel)
             ds_fit_smear(out, fp->m, kernel, kw, scratch);
         return DS_OK;
     }
-    mean_rows(fp->w, fp->m, pick, count, scratch);
+    mean_rows(fp->w, fp->m, fp->wt, pick, count, scratch);
     if (kernel)
         ds_fit_smear(scratch, fp->m, kernel, kw, scratch + fp->m);
     return ds_band_envelope(out, NULL, scratch, fp->m, fs, band[0], band[1], err);
