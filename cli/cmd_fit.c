@@ -26,8 +26,9 @@ static void help(FILE *out)
             "  the passages of the ball over the defect are cut at the fault period\n"
             "  (BPFO or BPFI, re-estimated within +-2 %%), aligned (slip) and averaged\n"
             "  on the envelope of a band about fs/4 wide or more (four are tried; the one\n"
-            "  giving the narrowest interval is kept); on the inner race, where slip\n"
-            "  moves a passage by under a sample and the dent spans 4 samples or more,\n"
+            "  giving the narrowest interval is kept); on the inner race, where a slip\n"
+            "  of 1 %% would move a passage by under a sample (a period under 100\n"
+            "  samples) and the dent spans 4 samples or more,\n"
             "  the bands are fitted again with the passages folded and weighted by the\n"
             "  load zone (a Fourier series of their energies in the shaft's phase),\n"
             "  and that fit kept where its misfit is the lower;\n"
@@ -328,8 +329,8 @@ static char *result_json(const fit_args *a, const ds_config *cfg, const ds_fit_r
                  r->shoulder_source != DS_FIT_SOURCE_NO_SHOULDER;
     char method[384];
     snprintf(method, sizeof method,
-             "model fit (GSL Brent over the diameter, seeded by the entry-exit separation%s%s%s%s%s); "
-             "interval: bootstrap over passages",
+             "model fit (GSL Brent over the diameter, seeded by the entry-exit "
+             "separation%s%s%s%s%s); interval: bootstrap over passages",
              dgrid || sgrid ? ", at each " : "",
              dgrid && sgrid ? "depth and shoulder height"
              : dgrid        ? "depth"
@@ -337,9 +338,10 @@ static char *result_json(const fit_args *a, const ds_config *cfg, const ds_fit_r
                             : "",
              dgrid || sgrid ? " of a grid where the passage resolves them" : "",
              r->slip > 0.0 ? ", with slip in the model" : "",
-             r->averaging == DS_FIT_FOLDED_WEIGHTED ? "; passages folded and weighted by the load zone"
-             : r->averaging == DS_FIT_FOLDED        ? "; passages folded"
-                                                    : "");
+             r->averaging == DS_FIT_FOLDED_WEIGHTED
+                 ? "; passages folded and weighted by the load zone"
+             : r->averaging == DS_FIT_FOLDED ? "; passages folded"
+                                             : "");
     cJSON_AddStringToObject(j, "method", method);
     cJSON_AddNumberToObject(j, "diameter_m", r->diameter);
     double iv[2] = {r->diameter_interval[0], r->diameter_interval[1]};

@@ -5,7 +5,7 @@
 # sized NAME D_MM RACE MODEL KHZ SLIP SNR [RUN ARGS...]: simulate DURATION
 # (default 1 s), fit, check the diameter within TOL (default 0.10, 10 %) and,
 # unless INTERVAL=no, the interval holding it; with AVERAGING set, the fit's
-# averaging of the passages (its JSON word) that
+# averaging of the passages (its JSON word `averaging`) equal to it
 sized() {
   local name=$1 d=$2 race=$3 model=$4 khz=$5 slip=$6 snr=$7; shift 7
   local loc

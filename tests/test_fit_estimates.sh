@@ -13,11 +13,12 @@ FITARGS= INTERVAL=yes
 # the failure classes of the passages' alignment (docs/model.md §14.1),
 # each of which the best-lag alignment with the bands from 0 Hz failed:
 # at 0 dB, aligned onto noise (0.977 mm, interval 0.946-0.995 mm);
-sized outer_2dof_48k_1mm_slip_0dB 1 outer 2dof 48 0.01 0dB
+# (the outer race and 48 kHz are never folded: docs/model.md §14.1 step 5)
+AVERAGING=aligned sized outer_2dof_48k_1mm_slip_0dB 1 outer 2dof 48 0.01 0dB
 # the inner race with slip on the 2-DOF model, passages out of the load
 # zone aligned onto noise (1.911 mm, 1.640-1.984; 0.946 mm, 0.883-0.975);
 sized inner_2dof_12k_2mm_slip_20dB 2 inner 2dof 12 0.01 20dB
-sized inner_2dof_48k_1mm_slip_20dB 1 inner 2dof 48 0.01 20dB
+AVERAGING=aligned sized inner_2dof_48k_1mm_slip_20dB 1 inner 2dof 48 0.01 20dB
 # the 5-DOF slow modes below fs/32, which slip smears (1.055 mm, 1.037-1.073)
 sized outer_5dof_48k_1mm_slip_20dB 1 outer 5dof 48 0.01 20dB
 # at 0 dB the lags' posteriors spread the recording's passages, which the

@@ -380,10 +380,55 @@ static void load_zone_weights(void)
     check_true("equal loads: not modulated", !modulated);
     check_abs("equal loads: weights uniform", wmax - wmin, 0.0, 0.0);
     check_abs("equal loads: weights 1/np", wmax, 1.0 / (double)np, 1e-15);
+    /* equal noiseless energies, or a modulation of 1e-9 of them (below
+     * rounding's reach for a scale-free weight): uniform at alpha 1 too,
+     * whatever the constant (2.0 fits a flat series exactly; 0.7 leaves a
+     * spread of 1e-16, which once put every weight on one passage) */
+    const double level[] = {0.3, 0.7, 2.0, 3.0, 5.1, 1e-3};
+    for (size_t c = 0; c < 2 * sizeof level / sizeof level[0]; c++) {
+        double a = level[c / 2], dev = 0.0;
+        for (size_t k = 0; k < np; k++)
+            E[k] = a * (1.0 + (c % 2 ? 1e-9 * cos(phi[k]) : 0.0));
+        st = ds_fit_load_weights(E, phi, np, 1.0, w, &modulated);
+        for (size_t k = 0; k < np; k++)
+            dev = fmax(dev, fabs(w[k] * (double)np - 1.0));
+        char what[96];
+        snprintf(what, sizeof what, "energies %g%s: uniform at alpha 1", a,
+                 c % 2 ? " (1 + 1e-9 cos)" : "");
+        check_true(what, !st && !modulated && dev == 0.0);
+    }
+    /* the weights themselves: E_k = 1 + 0.8 cos(phi_k - 2), which the
+     * series holds exactly, so w_k = max(0, E_k - E_5) / sum, E_5 the 5th
+     * percentile of the E_k (interpolated between order statistics, as
+     * GSL's quantile), the largest at the phase nearest 2 rad */
+    double sorted[300], ref[300], total = 0.0, dev = 0.0;
+    size_t kmax = 0, kref = 0;
     for (size_t k = 0; k < np; k++)
-        E[k] = 2.0;
-    st = ds_fit_load_weights(E, phi, np, 1.0, w, &modulated);
-    check_true("equal noiseless energies: uniform", !st && !modulated && w[0] == 1.0 / (double)np);
+        E[k] = sorted[k] = 1.0 + 0.8 * cos(phi[k] - 2.0);
+    for (size_t i = 1; i < np; i++) /* insertion sort: the oracle owes nothing to GSL */
+        for (size_t j = i; j > 0 && sorted[j - 1] > sorted[j]; j--) {
+            double t = sorted[j];
+            sorted[j] = sorted[j - 1], sorted[j - 1] = t;
+        }
+    double pos = 0.05 * (double)(np - 1), fr = pos - floor(pos);
+    size_t lo = (size_t)floor(pos);
+    double e5 = sorted[lo] + fr * (sorted[lo + 1] - sorted[lo]);
+    for (size_t k = 0; k < np; k++)
+        total += ref[k] = fmax(0.0, E[k] - e5);
+    for (double alpha = FIT_LOAD_SIGNIFICANCE; alpha <= 1.0; alpha += 1.0 - FIT_LOAD_SIGNIFICANCE) {
+        st = ds_fit_load_weights(E, phi, np, alpha, w, &modulated);
+        for (size_t k = 0; k < np; k++) {
+            dev = fmax(dev, fabs(w[k] - ref[k] / total) * (double)np);
+            kmax = w[k] > w[kmax] ? k : kmax;
+            kref = fabs(remainder(phi[k] - 2.0, 2.0 * M_PI)) <
+                           fabs(remainder(phi[kref] - 2.0, 2.0 * M_PI))
+                       ? k
+                       : kref;
+        }
+        check_true("a pure modulation: modulated", !st && modulated);
+        check_abs("its weights (F - F_5)^+ / sum, times np", dev, 0.0, 1e-12);
+        check_true("its largest weight at the load's peak", kmax == kref);
+    }
     free(e);
 }
 

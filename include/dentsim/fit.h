@@ -33,8 +33,9 @@
  * phi_k = 2 pi frac(floor(k P) omega / (2 pi f_s)), and
  * w_k = max(0, F(phi_k) - F_5), F_5 the 5th percentile of the F(phi_k),
  * normalised to sum 1; uniform where the harmonics are not significant (F
- * test at 1 %).  Elsewhere (the outer race, the inner at 48 kHz) the
- * passages stay aligned and uniform.  The
+ * test at 1 %).  Elsewhere (the outer race, the inner at 48 kHz, a
+ * passage under 4 samples, or where the folded fit's misfit is not the
+ * lower) the passages stay aligned and uniform.  The
  * (w_k-weighted) mean of the band-limited waveforms is
  * taken, and its envelope (over the same band, the passage taken as
  * periodic) is the averaged passage A_j, j = 0..M-1, M = round(P):
@@ -79,8 +80,9 @@
  * the trial diameters are built once each (ds_envelope_cache).
  *
  * The interval: a bootstrap over passages.  B resamples (with replacement)
- * of the aligned passages (each drawn with its weight w_k: the resamples'
- * spread N is then the weighted mean's noise) give averaged passages A^b;
+ * of the passages as averaged (aligned or folded; drawn uniformly, each
+ * draw counted in the mean by its weight w_k, so that the resamples'
+ * spread N is the weighted mean's noise) give averaged passages A^b;
  * each is fitted over
  * the diameters already simulated (S^b at each, the minimum of the parabola
  * through the best three), and the interval is the 2.5 and 97.5 percentiles
@@ -163,8 +165,9 @@
  * from a fixed seed (common random numbers: S(D) smooth in D), its
  * simulation.slip scaled so that its own passages' lags show s by the same
  * rule (in the band kept; one run at the diameter kept; capped at
- * DS_FIT_SLIP_MAX; unscaled where the model's lags show none), aligned
- * and smeared by the lag kernel as without slip.  A given slip > 0 is,
+ * DS_FIT_SLIP_MAX; unscaled where the model's lags show none), averaged
+ * as without slip (aligned and smeared by the lag kernel, or folded and
+ * weighted where the kept band's passages are).  A given slip > 0 is,
  * like the lags', what the model's lags are made to show (slip_target),
  * whatever the passage's span in samples (1 mm outer race, 2-DOF, 48 kHz,
  * 1 % slip, 20 dB, given 1 %: 0.998 mm so; 0.972 mm with 1 % as the

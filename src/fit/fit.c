@@ -1022,10 +1022,34 @@ static int slip_stage(ds_fit_result *r, const fit_passages *fp, fit_model *fm, d
     return st == DS_ERR_NOMEM || (st && given) ? st : DS_OK;
 }
 
+/* Samples r's diameter spans at the ball's surface speed (the gates of
+ * the fold and of the depth, FIT_DEPTH_MIN_SAMPLES). */
+static double span_samples(const ds_fit_result *r)
+{
+    return r->diameter * r->fs / r->surface_speed;
+}
+
 /* Relative width of r's interval, the choice among bands. */
 static double rel_width(const ds_fit_result *r)
 {
     return (r->diameter_interval[1] - r->diameter_interval[0]) / r->diameter;
+}
+
+/* Keeps in best (with its passages and draws) the fit c where take, else
+ * best as it is; frees the other. */
+static void fit_keep(bool take, ds_fit_result *best, fit_passages *best_fp, fit_draws *best_dr,
+                     ds_fit_result *c, fit_passages *fp, fit_draws *dr)
+{
+    if (take) {
+        ds_fit_result t = *best;
+        fit_passages tp = *best_fp;
+        fit_draws td = *best_dr;
+        *best = *c, *best_fp = *fp, *best_dr = *dr;
+        *c = t, *fp = tp, *dr = td;
+    }
+    ds_fit_result_free(c);
+    ds_fit_passages_free(fp);
+    draws_free(dr);
 }
 
 /* The fit in each candidate band fit_band_fs[] (or opt's given one, band),
@@ -1049,16 +1073,8 @@ static int fit_bands(ds_fit_result *best, fit_passages *best_fp, fit_draws *best
         st = fit_in_band(&c, &fp, x, n, P, fm, cfg, opt, &dr, err);
         if (!st)
             *lag_slip = fmin(*lag_slip, fp.slip);
-        if (!st && (!best->averaged || rel_width(&c) < rel_width(best))) {
-            ds_fit_result_free(best);
-            ds_fit_passages_free(best_fp);
-            draws_free(best_dr);
-            *best = c, *best_fp = fp, *best_dr = dr;
-        } else {
-            ds_fit_result_free(&c);
-            ds_fit_passages_free(&fp);
-            draws_free(&dr);
-        }
+        fit_keep(!st && (!best->averaged || rel_width(&c) < rel_width(best)), best, best_fp,
+                 best_dr, &c, &fp, &dr);
     }
     return st;
 }
@@ -1116,25 +1132,30 @@ int ds_fit_run(ds_fit_result *r, const double *x, size_t n, double fs, const ds_
     st = fit_bands(&best, &best_fp, &best_dr, &lag_slip, r, x, n, P, band, &fm, cfg, opt, err);
     fm.fold = true;
     if (!st && ds_fit_model_shaft(&fm) > 0.0 &&
-        best.diameter * fs / best.surface_speed >= FIT_DEPTH_MIN_SAMPLES) {
+        span_samples(&best) >= FIT_DEPTH_MIN_SAMPLES) {
         ds_fit_result fb = {0};
         fit_passages fb_fp = {0};
         fit_draws fb_dr = {0};
         double fb_slip = INFINITY;
         st = fit_bands(&fb, &fb_fp, &fb_dr, &fb_slip, r, x, n, P, band, &fm, cfg, opt, err);
         bool folded = !st && fb.misfit < best.misfit;
-        ds_fit_result *drop = folded ? &best : &fb;
-        ds_fit_result_free(drop);
-        ds_fit_passages_free(folded ? &best_fp : &fb_fp);
-        draws_free(folded ? &best_dr : &fb_dr);
+        fit_keep(folded, &best, &best_fp, &best_dr, &fb, &fb_fp, &fb_dr);
         if (folded)
-            best = fb, best_fp = fb_fp, best_dr = fb_dr, lag_slip = fb_slip;
+            lag_slip = fb_slip;
+        /* a pass made only to be compared does not fail a fit made: its
+         * other failures leave the aligned one */
+        if (st && st != DS_ERR_NOMEM && st != DS_ERR_INTERRUPTED) {
+            st = DS_OK;
+            ds_error_clear(err);
+        }
         fm.fold = folded;
     } else {
         fm.fold = false;
     }
     fm.weighted = best_fp.wt != NULL; /* the later stages' model averaged as the kept band's */
-    best.averaging = !fm.fold ? DS_FIT_ALIGNED : fm.weighted ? DS_FIT_FOLDED_WEIGHTED : DS_FIT_FOLDED;
+    best.averaging = !fm.fold     ? DS_FIT_ALIGNED
+                     : fm.weighted ? DS_FIT_FOLDED_WEIGHTED
+                                   : DS_FIT_FOLDED;
     /* the depth, then the shoulder at the depth kept, only where the
      * passage is resolved: over fewer samples a wider, shallower dent and a
      * narrower, deeper one look alike, and the rim's events merge */
@@ -1143,7 +1164,7 @@ int ds_fit_run(ds_fit_result *r, const double *x, size_t n, double fs, const ds_
     best.depth_source = DS_FIT_SOURCE_GIVEN;
     best.shoulder_source = dent ? DS_FIT_SOURCE_GIVEN : DS_FIT_SOURCE_NO_SHOULDER;
     if (!st && (opt->estimate_depth || shoulder)) {
-        best.depth_samples = best.diameter * fs / best.surface_speed;
+        best.depth_samples = span_samples(&best);
         bool resolved = best.depth_samples >= FIT_DEPTH_MIN_SAMPLES;
         if (opt->estimate_depth)
             best.depth_source = DS_FIT_SOURCE_FEW_SAMPLES;

@@ -58,12 +58,14 @@ int ds_fit_passages_cut(fit_passages *fp, const double *env, const double *wave,
  * phases (rad), F_5 the 5th percentile of F(phi[k]) (the noise floor and
  * the load's least).  The series is fitted over all passages, few
  * parameters, so a passage's weight owes little to its own noise.  Sum 1.
- * *modulated: the harmonics are significant at level alpha (F test of the
- * 2H harmonics against a constant: p < alpha; alpha >= 1: wherever E
- * varies, a noiseless record's; alpha <= 0: never); where not, or np < 3,
- * or every w is 0, w is uniform (equal loads, or noise alone).  0, or
- * DS_ERR_NOMEM. */
+ * *modulated: F's spread (max - min) exceeds FIT_LOAD_SPREAD_MIN of E's
+ * mean and the harmonics are significant at level alpha (F test of the 2H
+ * harmonics against a constant, np > 2H + 1 passages: p < alpha; alpha >=
+ * 1: wherever E varies, a noiseless record's, any np; alpha <= 0: never);
+ * where not, or np < 3, or every w is 0, w is uniform (equal loads, or
+ * noise alone).  0, or DS_ERR_NOMEM. */
 #define FIT_LOAD_ORDER 3
+#define FIT_LOAD_SPREAD_MIN 1e-6 /* of the mean energy: below, rounding's */
 #define FIT_LOAD_SIGNIFICANCE 0.01 /* the recording's alpha */
 int ds_fit_load_weights(const double *E, const double *phi, size_t np, double alpha, double *w,
                         bool *modulated);

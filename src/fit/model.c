@@ -57,7 +57,8 @@ int ds_fit_model_init(fit_model *fm, const ds_config *cfg, const ds_fit_options 
 
 double ds_fit_model_shaft(const fit_model *fm)
 {
-    bool fold = fm->fold && fm->opt->race == DS_RACE_INNER && fm->speed > 0.0 && FIT_FOLD_SLIP * fm->P < 1.0;
+    bool fold = fm->fold && fm->opt->race == DS_RACE_INNER && fm->speed > 0.0 &&
+                FIT_FOLD_SLIP * fm->P < 1.0;
     return fold ? 2.0 * M_PI * fm->fs / fm->speed : 0.0;
 }
 

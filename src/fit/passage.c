@@ -325,6 +325,7 @@ int ds_fit_load_weights(const double *E, const double *phi, size_t np, double al
     size_t nc = 2 * H + 1;
     double total = 0.0;
     *modulated = false;
+    ds_gsl_quiet();
     if (H > 0) {
         gsl_matrix *X = gsl_matrix_alloc(np, nc), *cov = gsl_matrix_alloc(nc, nc);
         gsl_vector *y = gsl_vector_alloc(np), *c = gsl_vector_alloc(nc);
@@ -345,20 +346,27 @@ int ds_fit_load_weights(const double *E, const double *phi, size_t np, double al
             mean += E[k] / (double)np;
         for (size_t k = 0; !st && k < np; k++)
             rss0 += (E[k] - mean) * (E[k] - mean);
-        bool fitted = alpha > 0.0 && !st &&
+        bool fitted = alpha > 0.0 && !st && rss0 > 0.0 &&
                       gsl_multifit_linear(X, y, c, cov, &chisq, ws) == GSL_SUCCESS;
-        *modulated = fitted && rss0 > 0.0 &&
-                     (alpha >= 1.0 || np <= nc || chisq <= 1e-12 * rss0 ||
-                      gsl_cdf_fdist_Q((rss0 - chisq) / (double)(nc - 1) /
-                                          (chisq / (double)(np - nc)),
-                                      (double)(nc - 1), (double)(np - nc)) < alpha);
-        if (*modulated) {
-            for (size_t k = 0; k < np; k++) {
-                gsl_vector_const_view row = gsl_matrix_const_row(X, k);
-                gsl_blas_ddot(&row.vector, c, &F[k]);
-                sorted[k] = F[k];
-            }
+        for (size_t k = 0; fitted && k < np; k++) {
+            gsl_vector_const_view row = gsl_matrix_const_row(X, k);
+            gsl_blas_ddot(&row.vector, c, &F[k]);
+            sorted[k] = F[k];
+        }
+        if (fitted)
             gsl_sort(sorted, 1, np);
+        /* a modulation the rounding of equal energies could make is none:
+         * the weights are scale-free, so F's spread must be a real part of
+         * its mean (300 energies of 0.7 fit a series whose spread is 1e-16
+         * of it, which would put every weight on one passage) */
+        bool real = fitted && sorted[np - 1] - sorted[0] > FIT_LOAD_SPREAD_MIN * fabs(mean);
+        *modulated = real && (alpha >= 1.0 ||
+                              (np > nc && (chisq <= 0.0 ||
+                                           gsl_cdf_fdist_Q((rss0 - chisq) / (double)(nc - 1) /
+                                                               (chisq / (double)(np - nc)),
+                                                           (double)(nc - 1),
+                                                           (double)(np - nc)) < alpha)));
+        if (*modulated) {
             double floor5 = gsl_stats_quantile_from_sorted_data(sorted, 1, np, 0.05);
             for (size_t k = 0; k < np; k++) {
                 w[k] = fmax(0.0, F[k] - floor5);
