@@ -363,7 +363,22 @@ static void load_zone_weights(void)
         printf("load-zone weights: 1 - r^2 weighted %.4f, uniform %.4f\n", r2[0], r2[1]);
         check_true("the weighted mean is 2 times nearer the pulse than the plain mean",
                    r2[0] * 2.0 < r2[1]);
+        check_abs("the shaft's period searched from the exact one", fp.shaft, shaft, 0.5);
         ds_fit_passages_free(&fp);
+    }
+    /* the shaft's period given 2 % long (the passages' period measured,
+     * the balls' slip taken for the shaft's): over the record's 74
+     * revolutions the phases would drift 1.5 of them; the search finds it */
+    for (int v = 0; v < 2; v++) {
+        double given = shaft * (v ? 1.02 : 0.975);
+        st = ds_fit_passages_cut(&fp, e, NULL, n, (double)P, 1.0, given, FIT_LOAD_SIGNIFICANCE, 8,
+                                 &err);
+        check_true(v ? "shaft given 2 % long: weighted" : "shaft given 2.5 % short: weighted",
+                   !st && fp.wt != NULL);
+        check_abs("and the period found within 0.1 % of the shaft's", st ? 0.0 : fp.shaft, shaft,
+                  1e-3 * shaft);
+        if (!st)
+            ds_fit_passages_free(&fp);
     }
     /* equal loads: energies 1 + noise at any phase */
     size_t np = 300;

@@ -30,7 +30,10 @@
  * passages partly onto their noise), and weighted by the load zone: passage
  * k's energy E_k (mean square of its envelope, noise included) is fitted
  * over all passages by a Fourier series F of order 3 in its shaft phase
- * phi_k = 2 pi frac(floor(k P) omega / (2 pi f_s)), and
+ * phi_k = 2 pi frac(floor(k P) / P_s), P_s the samples of a shaft
+ * revolution (at the speed the measured period implies, searched within
+ * +-3 % for the phases that fit the energies best, the F test's level
+ * divided by the periods it tells apart; the model's exact), and
  * w_k = max(0, F(phi_k) - F_5), F_5 the 5th percentile of the F(phi_k),
  * normalised to sum 1; uniform where the harmonics are not significant (F
  * test at 1 %).  Elsewhere (the outer race, the inner at 48 kHz, a

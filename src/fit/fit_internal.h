@@ -26,6 +26,8 @@ typedef struct fit_passages {
     double *kernel; /* the lag kernel K(d), d = -kw..kw (index d + kw), sum 1; owned */
     long kw;        /* its half-width, samples: 2 w, w the lags' half-range */
     double slip;    /* the slip the lags show, fraction of P (docs/model.md §14.3), >= 0 */
+    double shaft;   /* samples a shaft revolution the weights' phases used (searched on a
+                       recording: ds_fit_load_shaft), or 0: not weighted */
 } fit_passages;
 
 /* The period (samples) in [0.98 p0, 1.02 p0] whose fold of env[n] has the
@@ -45,7 +47,10 @@ double ds_fit_refine_period(const double *env, size_t n, double p0);
  * (the lags' posteriors give the slip only: fp->slip; the kernel a delta),
  * and weights them by the load zone: fp->wt = ds_fit_load_weights of their
  * energies at the shaft phase of their start, at significance alpha (NULL,
- * uniform, where not modulated); shaft 0 aligns them as above, uniform.
+ * uniform, where not modulated); where alpha < 1 (a recording) the shaft's
+ * period is first searched about shaft (ds_fit_load_shaft) and alpha
+ * divided by the periods the search could tell apart; shaft 0 aligns them
+ * as above, uniform.
  * DS_ERR_INPUT if fewer than min_pass passages fit. */
 int ds_fit_passages_cut(fit_passages *fp, const double *env, const double *wave, size_t n,
                         double P, double kappa, double shaft, double alpha, size_t min_pass,
@@ -64,6 +69,23 @@ int ds_fit_passages_cut(fit_passages *fp, const double *env, const double *wave,
  * 1: wherever E varies, a noiseless record's, any np; alpha <= 0: never);
  * where not, or np < 3, or every w is 0, w is uniform (equal loads, or
  * noise alone).  0, or DS_ERR_NOMEM. */
+/* The shaft's period for the load-zone weights of a recording (docs/model.md
+ * §14.1 step 5): the passages' period is measured, but the shaft's is the
+ * configured speed's scaled by it, which is right for an error in the rpm
+ * and not where the period differs by the balls' slip (CWRU 3001: the
+ * period 1.8 % above the nominal, the shaft 0.07 % below it; the phases
+ * drift 5 revolutions over 10 s and the modulation washes out).  Of the
+ * periods shaft (1 + d), |d| <= FIT_SHAFT_RANGE, on a grid whose step
+ * moves the last passage's phase by FIT_SHAFT_STEP revolutions, *best the
+ * one whose phases phi_k = 2 pi frac(start[k] / period) make the series of
+ * ds_fit_load_weights fit E[k] with the least residual; *looks the periods
+ * the search tells apart (the range in revolutions drifted, at least 1:
+ * the F test's alpha is divided by it).  0, or DS_ERR_NOMEM. */
+#define FIT_SHAFT_RANGE 0.03
+#define FIT_SHAFT_STEP 0.05
+int ds_fit_load_shaft(const double *E, const long *start, size_t np, double shaft, double *best,
+                      double *looks);
+
 #define FIT_LOAD_ORDER 3
 #define FIT_LOAD_SPREAD_MIN 1e-6 /* of the mean energy: below, rounding's */
 #define FIT_LOAD_SIGNIFICANCE 0.01 /* the recording's alpha */

@@ -316,12 +316,72 @@ static int align(fit_passages *fp, const double *env, const double *wave, size_t
     return st;
 }
 
+/* The load series' order for np passages: min(FIT_LOAD_ORDER, (np - 1) / 2). */
+static size_t load_order(size_t np)
+{
+    size_t H = np >= 3 ? (np - 1) / 2 : 0;
+    return H > FIT_LOAD_ORDER ? FIT_LOAD_ORDER : H;
+}
+
+/* Row k of the series' design: 1, cos h phi_k, sin h phi_k, h = 1..H. */
+static void load_design(gsl_matrix *X, const double *phi, size_t np, size_t H)
+{
+    for (size_t k = 0; k < np; k++) {
+        gsl_matrix_set(X, k, 0, 1.0);
+        for (size_t h = 1; h <= H; h++) {
+            gsl_matrix_set(X, k, 2 * h - 1, cos((double)h * phi[k]));
+            gsl_matrix_set(X, k, 2 * h, sin((double)h * phi[k]));
+        }
+    }
+}
+
+/* phi[k] = 2 pi frac(start[k] / period). */
+static void load_phases(double *phi, const long *start, size_t np, double period)
+{
+    for (size_t k = 0; k < np; k++)
+        phi[k] = 2.0 * M_PI * fmod((double)start[k], period) / period;
+}
+
+int ds_fit_load_shaft(const double *E, const long *start, size_t np, double shaft, double *best,
+                      double *looks)
+{
+    *best = shaft;
+    *looks = 1.0;
+    size_t H = load_order(np);
+    if (H == 0 || shaft <= 0.0)
+        return DS_OK;
+    size_t nc = 2 * H + 1;
+    double revs = (double)(start[np - 1] - start[0]) / shaft;
+    /* d from -range to +range, 0 among them */
+    long half = revs > 0.0 ? (long)ceil(FIT_SHAFT_RANGE * revs / FIT_SHAFT_STEP) : 0;
+    double step = half > 0 ? FIT_SHAFT_RANGE / (double)half : 0.0;
+    ds_gsl_quiet();
+    gsl_matrix *X = gsl_matrix_alloc(np, nc), *cov = gsl_matrix_alloc(nc, nc);
+    gsl_vector_const_view y = gsl_vector_const_view_array(E, np);
+    gsl_vector *c = gsl_vector_alloc(nc);
+    gsl_multifit_linear_workspace *ws = gsl_multifit_linear_alloc(np, nc);
+    double *phi = malloc(np * sizeof *phi), least = INFINITY;
+    int st = X && cov && c && ws && phi ? DS_OK : DS_ERR_NOMEM;
+    for (long i = -half; !st && i <= half; i++) {
+        double period = shaft * (1.0 + (double)i * step), chisq;
+        load_phases(phi, start, np, period);
+        load_design(X, phi, np, H);
+        if (gsl_multifit_linear(X, &y.vector, c, cov, &chisq, ws) == GSL_SUCCESS &&
+            chisq < least)
+            least = chisq, *best = period;
+    }
+    if (!st)
+        *looks = fmax(1.0, 2.0 * FIT_SHAFT_RANGE * revs);
+    gsl_matrix_free(X), gsl_matrix_free(cov), gsl_vector_free(c);
+    gsl_multifit_linear_free(ws);
+    free(phi);
+    return st;
+}
+
 int ds_fit_load_weights(const double *E, const double *phi, size_t np, double alpha, double *w,
                         bool *modulated)
 {
-    size_t H = np >= 3 ? (np - 1) / 2 : 0;
-    if (H > FIT_LOAD_ORDER)
-        H = FIT_LOAD_ORDER;
+    size_t H = load_order(np);
     size_t nc = 2 * H + 1;
     double total = 0.0;
     *modulated = false;
@@ -332,14 +392,10 @@ int ds_fit_load_weights(const double *E, const double *phi, size_t np, double al
         gsl_multifit_linear_workspace *ws = gsl_multifit_linear_alloc(np, nc);
         double *F = malloc(2 * np * sizeof *F), *sorted = F ? F + np : NULL, chisq;
         int st = X && cov && y && c && ws && F ? DS_OK : DS_ERR_NOMEM;
-        for (size_t k = 0; !st && k < np; k++) {
-            gsl_matrix_set(X, k, 0, 1.0);
-            for (size_t h = 1; h <= H; h++) {
-                gsl_matrix_set(X, k, 2 * h - 1, cos((double)h * phi[k]));
-                gsl_matrix_set(X, k, 2 * h, sin((double)h * phi[k]));
-            }
+        if (!st)
+            load_design(X, phi, np, H);
+        for (size_t k = 0; !st && k < np; k++)
             gsl_vector_set(y, k, E[k]);
-        }
         /* the modulation against none: F = ((RSS_0 - RSS) / 2H) / (RSS / (np - 2H - 1)) */
         double mean = 0.0, rss0 = 0.0;
         for (size_t k = 0; !st && k < np; k++)
@@ -432,15 +488,24 @@ int ds_fit_passages_cut(fit_passages *fp, const double *env, const double *wave,
             for (size_t j = 0; j < m; j++)
                 e += row[j] * row[j];
             E[k] = e / (double)m;
-            phi[k] = 2.0 * M_PI * fmod((double)start[k], shaft) / shaft;
         }
+        /* a recording's shaft period searched, its F test's level divided
+         * by the periods tried; a model's (alpha >= 1) is exact */
+        double period = shaft, looks = 1.0;
+        if (!st && alpha < 1.0)
+            st = ds_fit_load_shaft(E, start, count, shaft, &period, &looks);
+        if (!st)
+            load_phases(phi, start, count, period);
         bool modulated = false;
         if (!st)
-            st = ds_fit_load_weights(E, phi, count, alpha, fp->wt, &modulated);
+            st = ds_fit_load_weights(E, phi, count, alpha < 1.0 ? alpha / looks : alpha, fp->wt,
+                                     &modulated);
         free(E);
         if (!modulated) { /* uniform */
             free(fp->wt);
             fp->wt = NULL;
+        } else {
+            fp->shaft = period;
         }
     }
     if (!st)
