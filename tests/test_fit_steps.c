@@ -380,6 +380,23 @@ static void load_zone_weights(void)
         if (!st)
             ds_fit_passages_free(&fp);
     }
+    /* noise alone, cut with the search on: the F test's level divided by
+     * the periods the search tells apart (13.3 here: 74 revolutions, the
+     * third harmonic) keeps false weights rare: 0 of 40 records weighted;
+     * without the division 11 of 40, divided by the first harmonic's 4.4
+     * only 1 of 40 */
+    int falses = 0;
+    for (int r = 0; r < 40; r++) {
+        for (size_t i = 0; i < n; i++)
+            e[i] = 1.0 + 0.5 * gauss(&rng);
+        st = ds_fit_passages_cut(&fp, e, NULL, n, (double)P, 1.0, shaft, FIT_LOAD_SIGNIFICANCE, 8,
+                                 &err);
+        falses += !st && fp.wt != NULL;
+        if (!st)
+            ds_fit_passages_free(&fp);
+    }
+    printf("noise alone with the shaft searched: %d of 40 weighted\n", falses);
+    check_true("noise alone with the shaft searched: at most 3 of 40 weighted", falses <= 3);
     /* equal loads: energies 1 + noise at any phase */
     size_t np = 300;
     double E[300], phi[300], w[300], wmax = 0.0, wmin = 1.0;

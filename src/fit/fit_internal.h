@@ -56,6 +56,28 @@ int ds_fit_passages_cut(fit_passages *fp, const double *env, const double *wave,
                         double P, double kappa, double shaft, double alpha, size_t min_pass,
                         ds_error *err);
 
+/* The shaft's period for the load-zone weights of a recording (docs/model.md
+ * §14.1 step 5): the passages' period is measured, but the shaft's is the
+ * configured speed's scaled by it, which is right for an error in the rpm
+ * and not where the period differs by the balls' slip (CWRU 3001: the
+ * period 1.8 % above the nominal, the shaft 0.07 % below it; the phases
+ * drift 5 revolutions over 10 s and the modulation washes out).  Of the
+ * periods shaft (1 + d), |d| <= FIT_SHAFT_RANGE, on a grid whose step
+ * moves the last passage's phase by FIT_SHAFT_STEP revolutions, *best the
+ * one whose phases phi_k = 2 pi frac(start[k] / period) make the series of
+ * ds_fit_load_weights fit E[k] with the least residual; *looks the periods
+ * the search tells apart (the range in revolutions the order-H series'
+ * highest harmonic drifts, 2 FIT_SHAFT_RANGE H revs, at least 1: the F
+ * test's alpha is divided by it; infinite where the best lies at the
+ * range's edge, the period not found: uniform weights).  Where every
+ * period fits alike (np <= 2H + 1: exact fits), or on ties, the given one.
+ * The step is about FIT_SHAFT_STEP (the grid is uniform in the period).
+ * 0, or DS_ERR_NOMEM. */
+#define FIT_SHAFT_RANGE 0.03
+#define FIT_SHAFT_STEP 0.05
+int ds_fit_load_shaft(const double *E, const long *start, size_t np, double shaft, double *best,
+                      double *looks);
+
 /* Load-zone weights (docs/model.md §14.1): w[k] = max(0, F(phi[k]) - F_5),
  * F the Fourier series in phi of order H = min(FIT_LOAD_ORDER, (np - 1) / 2)
  * fitted by least squares to the passages' energies E[k] (mean square of
@@ -69,23 +91,6 @@ int ds_fit_passages_cut(fit_passages *fp, const double *env, const double *wave,
  * 1: wherever E varies, a noiseless record's, any np; alpha <= 0: never);
  * where not, or np < 3, or every w is 0, w is uniform (equal loads, or
  * noise alone).  0, or DS_ERR_NOMEM. */
-/* The shaft's period for the load-zone weights of a recording (docs/model.md
- * §14.1 step 5): the passages' period is measured, but the shaft's is the
- * configured speed's scaled by it, which is right for an error in the rpm
- * and not where the period differs by the balls' slip (CWRU 3001: the
- * period 1.8 % above the nominal, the shaft 0.07 % below it; the phases
- * drift 5 revolutions over 10 s and the modulation washes out).  Of the
- * periods shaft (1 + d), |d| <= FIT_SHAFT_RANGE, on a grid whose step
- * moves the last passage's phase by FIT_SHAFT_STEP revolutions, *best the
- * one whose phases phi_k = 2 pi frac(start[k] / period) make the series of
- * ds_fit_load_weights fit E[k] with the least residual; *looks the periods
- * the search tells apart (the range in revolutions drifted, at least 1:
- * the F test's alpha is divided by it).  0, or DS_ERR_NOMEM. */
-#define FIT_SHAFT_RANGE 0.03
-#define FIT_SHAFT_STEP 0.05
-int ds_fit_load_shaft(const double *E, const long *start, size_t np, double shaft, double *best,
-                      double *looks);
-
 #define FIT_LOAD_ORDER 3
 #define FIT_LOAD_SPREAD_MIN 1e-6 /* of the mean energy: below, rounding's */
 #define FIT_LOAD_SIGNIFICANCE 0.01 /* the recording's alpha */

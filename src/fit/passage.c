@@ -351,6 +351,8 @@ int ds_fit_load_shaft(const double *E, const long *start, size_t np, double shaf
     if (H == 0 || shaft <= 0.0)
         return DS_OK;
     size_t nc = 2 * H + 1;
+    if (np <= nc) /* every period fits exactly */
+        return DS_OK;
     double revs = (double)(start[np - 1] - start[0]) / shaft;
     /* d from -range to +range, 0 among them */
     long half = revs > 0.0 ? (long)ceil(FIT_SHAFT_RANGE * revs / FIT_SHAFT_STEP) : 0;
@@ -362,16 +364,19 @@ int ds_fit_load_shaft(const double *E, const long *start, size_t np, double shaf
     gsl_multifit_linear_workspace *ws = gsl_multifit_linear_alloc(np, nc);
     double *phi = malloc(np * sizeof *phi), least = INFINITY;
     int st = X && cov && c && ws && phi ? DS_OK : DS_ERR_NOMEM;
-    for (long i = -half; !st && i <= half; i++) {
+    long at = 0;
+    for (long j = 0; !st && j <= 2 * half; j++) { /* 0, -1, 1, -2, ...: ties keep the given */
+        long i = j % 2 ? -(j + 1) / 2 : j / 2;
         double period = shaft * (1.0 + (double)i * step), chisq;
         load_phases(phi, start, np, period);
         load_design(X, phi, np, H);
         if (gsl_multifit_linear(X, &y.vector, c, cov, &chisq, ws) == GSL_SUCCESS &&
             chisq < least)
-            least = chisq, *best = period;
+            least = chisq, *best = period, at = i;
     }
     if (!st)
-        *looks = fmax(1.0, 2.0 * FIT_SHAFT_RANGE * revs);
+        *looks = half > 0 && labs(at) == half ? INFINITY
+                                              : fmax(1.0, 2.0 * FIT_SHAFT_RANGE * revs * (double)H);
     gsl_matrix_free(X), gsl_matrix_free(cov), gsl_vector_free(c);
     gsl_multifit_linear_free(ws);
     free(phi);
@@ -492,7 +497,7 @@ int ds_fit_passages_cut(fit_passages *fp, const double *env, const double *wave,
         /* a recording's shaft period searched, its F test's level divided
          * by the periods tried; a model's (alpha >= 1) is exact */
         double period = shaft, looks = 1.0;
-        if (!st && alpha < 1.0)
+        if (!st && alpha > 0.0 && alpha < 1.0)
             st = ds_fit_load_shaft(E, start, count, shaft, &period, &looks);
         if (!st)
             load_phases(phi, start, count, period);
