@@ -344,6 +344,136 @@ static void time_column_is_exact_to_the_sample(void)
     check_int("round(t fs) gives back every sample index", wrong, 0);
 }
 
+/* ---- The abscissa's oracle: the first fixed-point writer, verbatim
+ * (llround, digit loops of % and /, trailing zeros divided off), for
+ * 0 <= t < 1e9; a row "t\n" of ds_csv_row must equal its text. */
+static int oracle_fixed(char *p0, double t)
+{
+    static const uint64_t p10[13] = {1ull, 10ull, 100ull, 1000ull, 10000ull, 100000ull,
+                                     1000000ull, 10000000ull, 100000000ull, 1000000000ull,
+                                     10000000000ull, 100000000000ull, 1000000000000ull};
+    char *p = p0;
+    int d = 12;
+    while (d > 0 && t * (double)p10[d] >= 9007199254740992.0)
+        d--;
+    uint64_t q = (uint64_t)llround(t * (double)p10[d]);
+    uint64_t ip = q / p10[d], fp = q % p10[d];
+    char digits[24];
+    int k = 0;
+    do
+        digits[k++] = (char)('0' + ip % 10);
+    while ((ip /= 10) != 0);
+    while (k > 0)
+        *p++ = digits[--k];
+    if (fp) {
+        while (fp % 10 == 0) {
+            fp /= 10;
+            d--;
+        }
+        *p++ = '.';
+        for (int i = d - 1; i >= 0; i--, fp /= 10)
+            p[i] = (char)('0' + fp % 10);
+        p += d;
+    }
+    return (int)(p - p0);
+}
+
+/* ds_csv_row(fp, t, NULL, 0) against oracle_fixed: sample times k/fs,
+ * spectrum bins j·df, random t over [1e-14, 1e9) log-uniform, t around the
+ * 2^52 and 2^53 limits of t·10^d and the 0.5 rounding edge of t·10^12. */
+static void abscissa_equals_the_first_version(void)
+{
+    FILE *fp = tmpfile();
+    if (!fp) {
+        check_true("tmpfile for the abscissa test", false);
+        return;
+    }
+    long compared = 0, wrong = 0;
+    char first[160] = "";
+    uint64_t seed = 777;
+    double edges[] = {0.0, 4e-13, 5e-13, 4.9999999999999996e-13, 5.0000000000000002e-13,
+                      1e-12, 1.5e-12, 4503.599627370496, 9007.199254740992, 4503.6, 9007.2,
+                      45035.99627370496, 90071.99254740992, 999999999.9999999};
+    for (int i = 0; i < 600000; i++) {
+        double t;
+        if (i < (int)(sizeof edges / sizeof edges[0]))
+            t = edges[i];
+        else if (i % 4 == 0) {
+            double u = (double)(lcg(&seed) >> 11) / 9007199254740992.0;
+            t = pow(10.0, -14.0 + 23.0 * u);
+        } else if (i % 4 == 1) {
+            static const double rates[] = {12000.0, 44100.0, 48000.0, 96000.0};
+            double u = (double)(lcg(&seed) >> 11) / 9007199254740992.0;
+            double fs = rates[i % 16 / 4];
+            t = (double)(long long)(u * u * 2e4 * fs) / fs;
+        } else if (i % 4 == 2) {
+            static const double dfs[] = {0.25, 1.0, 0.5, 48000.0 / 65536.0};
+            t = (double)(i / 4 % 200000) * dfs[i % 16 / 4 % 4];
+        } else { /* the neighbours of the 2^52, 2^53 limits of t·10^d */
+            int d = 8 + i / 4 % 5; /* 2^53 / 10^8 < 1e9, the fixed range */
+            double lim = ldexp(1.0, 52 + i / 4 % 2) / pow(10.0, d);
+            t = nextafter(lim, i % 8 < 4 ? 0.0 : 1e9);
+            for (int k = (int)(lcg(&seed) >> 60); k > 0; k--)
+                t = nextafter(t, i % 3 ? 0.0 : 1e9);
+        }
+        char want[64], got[64] = "";
+        int lw = oracle_fixed(want, t);
+        want[lw++] = '\n';
+        want[lw] = '\0';
+        rewind(fp);
+        ds_csv_row(fp, t, NULL, 0);
+        fflush(fp);
+        rewind(fp);
+        if (!fgets(got, sizeof got, fp))
+            break;
+        compared++;
+        if (strcmp(got, want) != 0 && wrong++ == 0)
+            snprintf(first, sizeof first, "%.17g: new %.30s oracle %.30s", t, got, want);
+    }
+    fclose(fp);
+    char name[120];
+    snprintf(name, sizeof name, "%ld abscissae print as the first version printed them",
+             compared);
+    check_int(name, wrong, 0);
+    if (wrong)
+        printf("      first mismatch %s\n", first);
+}
+
+/* ds_csv_series equals its rows written one by one with ds_csv_row, over
+ * several of its 64 KiB blocks (30 000 rows, about 600 kB). */
+static void series_equals_its_rows(void)
+{
+    enum { N = 30000 };
+    static double v[N];
+    uint64_t seed = 99;
+    for (int j = 0; j < N; j++)
+        v[j] = (j % 7 ? 1.0 : -1.0) * pow(10.0, -12.0 + 8.0 * (double)(lcg(&seed) >> 11) /
+                                                     9007199254740992.0);
+    v[5] = 0.0;
+    v[6] = NAN;
+    FILE *a = tmpfile(), *b = tmpfile();
+    if (!a || !b) {
+        check_true("tmpfiles for the series test", false);
+        return;
+    }
+    int st = ds_csv_series(a, 0.25, v, N);
+    for (int j = 0; j < N; j++)
+        ds_csv_row(b, (double)j * 0.25, &v[j], 1);
+    long la = ftell(a), lb = ftell(b);
+    rewind(a);
+    rewind(b);
+    long same = 0;
+    int ca, cb;
+    while ((ca = getc(a)) != EOF && (cb = getc(b)) != EOF && ca == cb)
+        same++;
+    fclose(a);
+    fclose(b);
+    check_true("ds_csv_series reports success", st == 0);
+    check_true("the series spans several 64 KiB blocks", la > 4 * 65536);
+    check_int("ds_csv_series's bytes equal its rows' (length)", la, lb);
+    check_int("ds_csv_series's bytes equal its rows' (bytes equal)", same, lb);
+}
+
 /* A whole row through ds_csv_row equals the oracle's numbers joined. */
 static void rows_join_numbers_with_commas(void)
 {
@@ -440,6 +570,8 @@ int main(void)
     tiny_values_and_subnormals();
     values_of_a_default_run();
     time_column_is_exact_to_the_sample();
+    abscissa_equals_the_first_version();
+    series_equals_its_rows();
     rows_join_numbers_with_commas();
     return check_summary();
 }

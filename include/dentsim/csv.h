@@ -24,6 +24,11 @@ int ds_csv_format(char *buf, double x);
  * sample at any rate and duration; the values v in 9 digits as above. */
 int ds_csv_row(FILE *fp, double t, const double *v, int n);
 
+/* The rows "j·dt,v[j]\n" for j in [0, n) (a spectrum: dt its bin spacing),
+ * each as ds_csv_row writes it, gathered into blocks of 64 KiB, one fwrite
+ * each: 0, or negative on write error. */
+int ds_csv_series(FILE *fp, double dt, const double *v, size_t n);
+
 #ifdef __cplusplus
 }
 #endif

@@ -251,36 +251,69 @@ int ds_csv_format(char *buf, double x)
  * d = 12, or fewer where t·10^d would exceed 2^53 (so the product and its
  * rounding are exact integers), trailing zeros dropped.  9 significant
  * digits would resolve 1 µs at t = 1000 s, 5 % of a 48 kHz sample; this
- * resolves 1 ps up to t = 9007 s and 10^-d s beyond.  At most 17 bytes
- * (t < 1e9); outside [0, 1e9) or for non-finite t, the 9-digit form. */
+ * resolves 1 ps up to t = 9007 s and 10^-d s beyond.  At most 22 bytes
+ * written (t < 1e9, 9 + 1 + 12); outside [0, 1e9) or for non-finite t, the
+ * 9-digit form.
+ *
+ * The text equals that of the first version (llround, then a digit loop
+ * of % and / for each part, trailing zeros divided off; tests/test_csv_row.c
+ * keeps it as the oracle): the rounding is llround's for s below 2^52
+ * (csv_round, s >= 0.5; 0 below), the digits come two a lookup, and the
+ * fraction is written whole, then its trailing zeros dropped from the text.
+ * A spectrum's row through ds_csv_row took about 430 instructions, 190 of
+ * them this abscissa; through ds_csv_series it takes 238 (bench/README.md). */
+static const uint64_t csv_p10u[13] = {
+    1ull, 10ull, 100ull, 1000ull, 10000ull, 100000ull, 1000000ull, 10000000ull,
+    100000000ull, 1000000000ull, 10000000000ull, 100000000000ull, 1000000000000ull};
+
+/* The k decimal digits of v < 10^k (leading zeros kept) at p; k <= 19. */
+static inline void csv_put_digits(char *p, uint64_t v, int k)
+{
+    while (k >= 2) {
+        k -= 2;
+        memcpy(p + k, csv_pairs + 2 * (v % 100u), 2);
+        v /= 100u;
+    }
+    if (k)
+        p[0] = (char)('0' + v);
+}
+
+/* The number of decimal digits of v (1 for 0); v < 10^12. */
+static inline int csv_ndigits(uint64_t v)
+{
+    int k = 1;
+    while (k < 12 && v >= csv_p10u[k])
+        k++;
+    return k;
+}
+
 static char *csv_put_fixed(char *p, double t)
 {
     if (!(t >= 0.0 && t < 1e9))
         return csv_put(p, t);
-    static const uint64_t p10[13] = {1ull, 10ull, 100ull, 1000ull, 10000ull, 100000ull,
-                                     1000000ull, 10000000ull, 100000000ull, 1000000000ull,
-                                     10000000000ull, 100000000000ull, 1000000000000ull};
     int d = 12;
-    while (d > 0 && t * (double)p10[d] >= 9007199254740992.0)
-        d--;
-    uint64_t q = (uint64_t)llround(t * (double)p10[d]);
-    uint64_t ip = q / p10[d], fp = q % p10[d];
-    char digits[24];
-    int k = 0;
-    do
-        digits[k++] = (char)('0' + ip % 10);
-    while ((ip /= 10) != 0);
-    while (k > 0)
-        *p++ = digits[--k];
+    double s = t * (double)csv_p10u[12];
+    while (d > 0 && s >= 9007199254740992.0)
+        s = t * (double)csv_p10u[--d];
+    uint64_t q = s < 4503599627370496.0 ? (s < 0.5 ? 0 : (uint64_t)csv_round(s))
+                                        : (uint64_t)llround(s);
+    uint64_t ip, fp;
+    if (d == 12) { /* the usual case: a constant divisor */
+        ip = q / 1000000000000ull;
+        fp = q - ip * 1000000000000ull;
+    } else {
+        ip = q / csv_p10u[d];
+        fp = q - ip * csv_p10u[d];
+    }
+    int k = csv_ndigits(ip); /* ip < 10^9 */
+    csv_put_digits(p, ip, k);
+    p += k;
     if (fp) {
-        while (fp % 10 == 0) {
-            fp /= 10;
-            d--;
-        }
         *p++ = '.';
-        for (int i = d - 1; i >= 0; i--, fp /= 10)
-            p[i] = (char)('0' + fp % 10);
+        csv_put_digits(p, fp, d);
         p += d;
+        while (p[-1] == '0') /* fp != 0: stops before the '.' */
+            p--;
     }
     return p;
 }
@@ -302,4 +335,25 @@ int ds_csv_row(FILE *fp, double t, const double *v, int n)
     *p++ = '\n';
     size_t len = (size_t)(p - buf);
     return fwrite(buf, 1, len, fp) == len ? 0 : -1;
+}
+
+/* A block of rows "j·dt,v[j]\n" is gathered before one fwrite: the call
+ * and its copy cost about 115 instructions a row, as much as a number. */
+int ds_csv_series(FILE *fp, double dt, const double *v, size_t n)
+{
+    char buf[65536];
+    char *p = buf, *end = buf + sizeof buf - 2 * 24; /* room for one more row */
+    for (size_t j = 0; j < n; j++) {
+        p = csv_put_fixed(p, (double)j * dt);
+        *p++ = ',';
+        p = csv_put(p, v[j]);
+        *p++ = '\n';
+        if (p > end || j + 1 == n) {
+            size_t len = (size_t)(p - buf);
+            if (fwrite(buf, 1, len, fp) != len)
+                return -1;
+            p = buf;
+        }
+    }
+    return 0;
 }

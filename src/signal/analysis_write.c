@@ -15,12 +15,11 @@ static int write_csv(const char *path, const ds_spectrum *s, size_t last, ds_err
     int st = ds_outfile_open(&f, path, err);
     if (st)
         return st;
-    fprintf(f.fp, "f_hz,amplitude\n");
-    for (size_t j = 0; j <= last && j < s->n_bins; j++)
-        if (ds_csv_row(f.fp, (double)j * s->df, &s->amplitude[j], 1) < 0) {
-            ds_outfile_abort(&f);
-            return ds_error_set(err, DS_ERR_IO, "cannot write %s", path);
-        }
+    size_t n = last < s->n_bins ? last + 1 : s->n_bins;
+    if (fputs("f_hz,amplitude\n", f.fp) < 0 || ds_csv_series(f.fp, s->df, s->amplitude, n) < 0) {
+        ds_outfile_abort(&f);
+        return ds_error_set(err, DS_ERR_IO, "cannot write %s", path);
+    }
     return ds_outfile_commit(&f, err);
 }
 
