@@ -28,8 +28,13 @@ extern "C" {
  * naming the limit, if it is longer). */
 int ds_outdir_check(const char *dir, ds_error *err);
 
+/* The stream buffer of an output file, bytes (outfile.c says why). */
+#define DS_OUTFILE_BUFFER ((size_t)64 << 10)
+
 typedef struct ds_outfile {
     FILE *fp;                  /* write here; NULL when closed */
+    char *buf;                 /* fp's buffer, DS_OUTFILE_BUFFER bytes; owned, freed
+                                  when fp is closed (NULL: stdio's own) */
     char path[DS_PATH_MAX];    /* final name */
     char tmp[DS_PATH_MAX + 64];/* temporary name in the same directory: path.tmp.PID.N */
 } ds_outfile;

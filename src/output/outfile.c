@@ -3,6 +3,7 @@
 
 #include <errno.h>
 #include <stdatomic.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -38,6 +39,18 @@ int ds_outfile_open(ds_outfile *f, const char *path, ds_error *err)
     f->fp = fopen(f->tmp, "w");
     if (!f->fp)
         return ds_error_set(err, DS_ERR_IO, "cannot write %s: %s", path, strerror(errno));
+    /* Writes of DS_OUTFILE_BUFFER bytes instead of stdio's 4 KiB (the file
+     * system's block; glibc ignores a size without a buffer): a write call
+     * has a cost of its own, about 0.7 ms per MB written in 4 KiB calls here
+     * (128 MiB: 0.12 s of system time in 4 KiB writes, 0.03 s in 64 KiB
+     * ones; bench/README.md), and signal.csv is 3.3 MB a simulated second.
+     * Beyond 64 KiB little is gained and glibc would map the buffer (fresh
+     * pages for every file).  Without the memory, stdio's own buffer. */
+    f->buf = malloc(DS_OUTFILE_BUFFER);
+    if (f->buf && setvbuf(f->fp, f->buf, _IOFBF, DS_OUTFILE_BUFFER) != 0) {
+        free(f->buf);
+        f->buf = NULL;
+    }
     return DS_OK;
 }
 
@@ -67,6 +80,8 @@ int ds_outfile_commit(ds_outfile *f, ds_error *err)
         bad = 1;
     }
     f->fp = NULL;
+    free(f->buf);
+    f->buf = NULL;
     if (bad) {
         remove(f->tmp);
         return ds_error_set(err, DS_ERR_IO, "cannot write %s: %s", f->path, strerror(e));
@@ -81,6 +96,8 @@ void ds_outfile_abort(ds_outfile *f)
         f->fp = NULL;
         remove(f->tmp);
     }
+    free(f->buf);
+    f->buf = NULL;
 }
 
 int ds_outfile_write_text(const char *path, const char *text, ds_error *err)
