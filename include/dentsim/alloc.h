@@ -2,7 +2,8 @@
  *
  * Every allocation the library itself makes goes through ds_malloc,
  * ds_calloc or ds_realloc (those inside GSL, FFTW's plans, cJSON and matio
- * do not); what they return is released with free() or ds_free(), which are
+ * do not, nor the output files' stream buffers, whose absence costs only
+ * speed: dentsim/outfile.h); what they return is released with free() or ds_free(), which are
  * the same.  Callers may keep freeing the library's results with free().
  *
  * The hook, as SQLite's and Lua's test suites have: ds_alloc_fail_at(n)

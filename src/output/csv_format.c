@@ -251,9 +251,10 @@ int ds_csv_format(char *buf, double x)
  * d = 12, or fewer where t·10^d would exceed 2^53 (so the product and its
  * rounding are exact integers), trailing zeros dropped.  9 significant
  * digits would resolve 1 µs at t = 1000 s, 5 % of a 48 kHz sample; this
- * resolves 1 ps up to t = 9007 s and 10^-d s beyond.  At most 22 bytes
- * written (t < 1e9, 9 + 1 + 12); outside [0, 1e9) or for non-finite t, the
- * 9-digit form.
+ * resolves 1 ps up to t = 9007 s and 10^-d s beyond.  At most 17 bytes
+ * written (t < 1e9: q < 2^53 has at most 16 digits, and the '.'; the
+ * fraction's dropped zeros among them); outside [0, 1e9) or for non-finite
+ * t, the 9-digit form.
  *
  * The text equals that of the first version (llround, then a digit loop
  * of % and / for each part, trailing zeros divided off; tests/test_csv_row.c
@@ -305,7 +306,7 @@ static char *csv_put_fixed(char *p, double t)
         ip = q / csv_p10u[d];
         fp = q - ip * csv_p10u[d];
     }
-    int k = csv_ndigits(ip); /* ip < 10^9 */
+    int k = csv_ndigits(ip); /* ip <= 10^9: t just below 1e9 rounds up to it */
     csv_put_digits(p, ip, k);
     p += k;
     if (fp) {

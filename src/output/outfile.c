@@ -45,7 +45,9 @@ int ds_outfile_open(ds_outfile *f, const char *path, ds_error *err)
      * (128 MiB: 0.12 s of system time in 4 KiB writes, 0.03 s in 64 KiB
      * ones; bench/README.md), and signal.csv is 3.3 MB a simulated second.
      * Beyond 64 KiB little is gained and glibc would map the buffer (fresh
-     * pages for every file).  Without the memory, stdio's own buffer. */
+     * pages for every file).  Without the memory, stdio's own buffer: so
+     * plain malloc, not ds_malloc, whose failures the allocation test
+     * expects to end the run (dentsim/alloc.h). */
     f->buf = malloc(DS_OUTFILE_BUFFER);
     if (f->buf && setvbuf(f->fp, f->buf, _IOFBF, DS_OUTFILE_BUFFER) != 0) {
         free(f->buf);
