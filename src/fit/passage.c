@@ -393,14 +393,13 @@ int ds_fit_load_weights(const double *E, const double *phi, size_t np, double al
     ds_gsl_quiet();
     if (H > 0) {
         gsl_matrix *X = gsl_matrix_alloc(np, nc), *cov = gsl_matrix_alloc(nc, nc);
-        gsl_vector *y = gsl_vector_alloc(np), *c = gsl_vector_alloc(nc);
+        gsl_vector_const_view y = gsl_vector_const_view_array(E, np);
+        gsl_vector *c = gsl_vector_alloc(nc);
         gsl_multifit_linear_workspace *ws = gsl_multifit_linear_alloc(np, nc);
         double *F = malloc(2 * np * sizeof *F), *sorted = F ? F + np : NULL, chisq;
-        int st = X && cov && y && c && ws && F ? DS_OK : DS_ERR_NOMEM;
+        int st = X && cov && c && ws && F ? DS_OK : DS_ERR_NOMEM;
         if (!st)
             load_design(X, phi, np, H);
-        for (size_t k = 0; !st && k < np; k++)
-            gsl_vector_set(y, k, E[k]);
         /* the modulation against none: F = ((RSS_0 - RSS) / 2H) / (RSS / (np - 2H - 1)) */
         double mean = 0.0, rss0 = 0.0;
         for (size_t k = 0; !st && k < np; k++)
@@ -408,7 +407,7 @@ int ds_fit_load_weights(const double *E, const double *phi, size_t np, double al
         for (size_t k = 0; !st && k < np; k++)
             rss0 += (E[k] - mean) * (E[k] - mean);
         bool fitted = alpha > 0.0 && !st && rss0 > 0.0 &&
-                      gsl_multifit_linear(X, y, c, cov, &chisq, ws) == GSL_SUCCESS;
+                      gsl_multifit_linear(X, &y.vector, c, cov, &chisq, ws) == GSL_SUCCESS;
         for (size_t k = 0; fitted && k < np; k++) {
             gsl_vector_const_view row = gsl_matrix_const_row(X, k);
             gsl_blas_ddot(&row.vector, c, &F[k]);
@@ -434,7 +433,7 @@ int ds_fit_load_weights(const double *E, const double *phi, size_t np, double al
                 total += w[k];
             }
         }
-        gsl_matrix_free(X), gsl_matrix_free(cov), gsl_vector_free(y), gsl_vector_free(c);
+        gsl_matrix_free(X), gsl_matrix_free(cov), gsl_vector_free(c);
         gsl_multifit_linear_free(ws);
         free(F);
         if (st)
